@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(neuroevo VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(NEUROEVO_WERROR "Treat compiler warnings as errors" ON)
+option(NEUROEVO_BUILD_TESTS "Build the test suite" ON)
+option(NEUROEVO_BUILD_BENCHMARKS "Build the benchmarks" ON)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+
+# Warnings for our own code. Floating-point contraction is off everywhere so that a scalar and a vectorised path
+# (and any two compilers' schedules) give bit-identical results (SPEC §8).
+add_library(neuroevo_warnings INTERFACE)
+target_compile_options(neuroevo_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                                                   -Wno-sign-conversion -ffp-contract=off)
+if(NEUROEVO_WERROR)
+  target_compile_options(neuroevo_warnings INTERFACE -Werror)
+endif()
+
+include(cmake/NeuroevoBuiltins.cmake)
+
+add_subdirectory(framework)
+add_subdirectory(algorithms)
+add_subdirectory(tasks)
+add_subdirectory(apps)
+add_subdirectory(plugins)
+
+if(NEUROEVO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(NEUROEVO_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,4 @@
+add_executable(neuroevo main.cpp commands.cpp)
+target_link_libraries(neuroevo PRIVATE neuroevo::framework neuroevo_warnings CLI11::CLI11 fmt::fmt)
+neuroevo_link_builtins(neuroevo)
+set_target_properties(neuroevo PROPERTIES BUILD_RPATH "$<TARGET_FILE_DIR:neuroevo_framework>")

@@ -1,0 +1,52 @@
+#pragma once
+// The algorithm interface: initialise, run one generation, name a champion, save and restore its state.
+// An algorithm gets outcomes only through the Evaluator; every random draw of generation g comes from
+// Rng::stream(seed, {...g...}), so a resumed run continues exactly as an uninterrupted one.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "neuroevo/evaluator.hpp"
+#include "neuroevo/policy.hpp"
+#include "neuroevo/task.hpp"
+
+namespace neuroevo {
+
+struct RunContext {
+  const Task& task;
+  Evaluator& evaluator;
+  std::uint64_t seed;
+};
+
+// One row of generations.csv beyond the runner's own columns. Column names must be the same every generation.
+struct GenerationReport {
+  double best_fitness = 0.0;
+  double mean_fitness = 0.0;
+  std::vector<std::pair<std::string, double>> extra;
+};
+
+class Algorithm {
+ public:
+  virtual ~Algorithm() = default;
+  virtual void initialize(RunContext& ctx) = 0;
+  // Runs generation `generation` (0-based).
+  virtual GenerationReport run_generation(RunContext& ctx, int generation) = 0;
+  // Generations this configuration runs in all (over all levels).
+  virtual int planned_generations() const = 0;
+  // Levels of a hierarchical algorithm that have been started (1 for flat algorithms).
+  virtual int levels() const { return 1; }
+  // True when the algorithm wants to stop before planned_generations (e.g. solved at a level).
+  virtual bool finished_early() const { return false; }
+  virtual const Policy& champion() const = 0;
+  virtual double champion_fitness() const = 0;
+  virtual nlohmann::json save_state() const = 0;
+  virtual void load_state(const nlohmann::json& state, RunContext& ctx) = 0;
+  // Optional extra files (e.g. a policy-tree drawing) written next to champion.json.
+  virtual void write_artifacts(const std::filesystem::path& /*out_dir*/) const {}
+};
+
+}  // namespace neuroevo

@@ -1,0 +1,84 @@
+#pragma once
+// The evaluator: outcomes G(policy, point) for many (policy, point) pairs, computed in parallel with TBB.
+//
+//  - Caching: an outcome is kept per (policy id, point id), so a pair that has not changed is never replayed; a pair
+//    counts once in `evaluations` (the paper's count of outcomes computed).
+//  - Identical points (e.g. several copies of the swing-up start) share one simulated episode per policy: episodes
+//    are also cached per (policy id, point value); `episodes` counts the episodes actually simulated.
+//  - Determinism: each episode batch writes to its own slots, counters are summed after the parallel section, and
+//    every order-dependent quantity (evaluations_to_solve) is defined by the (policy, point) order of the request.
+//    The result never depends on the thread count.
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <span>
+#include <unordered_map>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "neuroevo/point_population.hpp"
+#include "neuroevo/policy.hpp"
+#include "neuroevo/task.hpp"
+
+namespace neuroevo {
+
+// A policy to evaluate and the id its outcomes are cached under (ids are never reused within a run).
+struct Candidate {
+  std::uint64_t id = 0;
+  const Policy* policy = nullptr;
+};
+
+struct EvaluationCounts {
+  std::uint64_t evaluations = 0;       // (policy, point) outcomes computed
+  std::uint64_t episodes = 0;          // episodes simulated
+  std::uint64_t simulation_steps = 0;  // decisions simulated
+  std::optional<std::uint64_t> evaluations_to_solve;  // `evaluations` when the first solving outcome appeared
+};
+
+// outcomes[c * num_points + k] for candidate c and point k.
+struct OutcomeTable {
+  std::size_t num_candidates = 0;
+  std::size_t num_points = 0;
+  std::vector<Outcome> outcomes;
+  const Outcome& at(std::size_t c, std::size_t k) const { return outcomes[c * num_points + k]; }
+};
+
+class Evaluator {
+ public:
+  // threads = 0: all cores. batch_width: lanes per lockstep batch.
+  Evaluator(const Task& task, int threads, int batch_width = 64);
+  ~Evaluator();
+  Evaluator(const Evaluator&) = delete;
+  Evaluator& operator=(const Evaluator&) = delete;
+
+  OutcomeTable evaluate(std::span<const Candidate> candidates, std::span<const IdentifiedPoint> points);
+
+  // Drops cached outcomes of every policy not in `live_policies` and of every point not in `live_points`.
+  void retain(std::span<const std::uint64_t> live_policies, std::span<const IdentifiedPoint> live_points);
+
+  const EvaluationCounts& counts() const { return counts_; }
+  int threads() const { return threads_; }
+  const Task& task() const { return task_; }
+
+  // Cache and counters, for checkpoints: a resumed run computes exactly what an uninterrupted one would.
+  nlohmann::json save() const;
+  void load(const nlohmann::json& j);
+
+ private:
+  struct PolicyCache {
+    std::map<std::uint64_t, Outcome> by_point_id;
+    std::map<Point, Outcome> by_value;
+  };
+  const Task& task_;
+  int threads_;
+  int batch_width_;
+  struct Arena;  // the TBB arena limiting parallelism to `threads`
+  std::unique_ptr<Arena> arena_;
+  std::unordered_map<std::uint64_t, PolicyCache> cache_;
+  EvaluationCounts counts_;
+  std::optional<Point> success_point_;
+};
+
+}  // namespace neuroevo

@@ -1,0 +1,42 @@
+#pragma once
+// The point population (paper §2.2.1, SPEC §3): a fixed number of start points, each with a stable id; each
+// generation `replace` removes `gap` points chosen uniformly at random and adds as many new ones made by the task's
+// offspring routine from the surviving points.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "neuroevo/random.hpp"
+#include "neuroevo/task.hpp"
+
+namespace neuroevo {
+
+struct IdentifiedPoint {
+  std::uint64_t id = 0;
+  Point point;
+};
+
+class PointPopulation {
+ public:
+  PointPopulation() = default;
+  // Draws `size` points with the task's initial routine.
+  PointPopulation(const Task& task, int size, Rng& rng);
+
+  // Removes `gap` points uniformly at random, then adds `gap` offspring of the survivors. Returns the new points.
+  std::span<const IdentifiedPoint> replace(const Task& task, int gap, Rng& rng);
+
+  std::span<const IdentifiedPoint> points() const { return points_; }
+  std::vector<Point> values() const;
+  std::size_t size() const { return points_.size(); }
+
+  nlohmann::json to_json() const;
+  static PointPopulation from_json(const nlohmann::json& j);
+
+ private:
+  std::vector<IdentifiedPoint> points_;
+  std::uint64_t next_id_ = 1;
+};
+
+}  // namespace neuroevo

@@ -1,0 +1,179 @@
+#include "neuroevo/config.hpp"
+
+#include <set>
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include "neuroevo/errors.hpp"
+#include "neuroevo/io.hpp"
+
+namespace neuroevo {
+namespace {
+
+std::string where(const std::filesystem::path& file, const YAML::Mark& mark) {
+  return mark.line >= 0 ? fmt::format("{}:{}", file.string(), mark.line + 1) : file.string();
+}
+
+GivenValues* section_of(ExperimentConfig& c, std::string_view name) {
+  if (name == "experiment") return &c.experiment;
+  if (name == "task") return &c.task;
+  if (name == "algorithm") return &c.algorithm;
+  return nullptr;
+}
+
+void load_into(const std::filesystem::path& file, ExperimentConfig& config, std::set<std::filesystem::path>& seen) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) throw UsageError(fmt::format("{}: no such config file", file.string()));
+  const auto canonical = std::filesystem::canonical(file);
+  if (!seen.insert(canonical).second)
+    throw UsageError(fmt::format("{}: 'extends' forms a cycle through this file", file.string()));
+
+  YAML::Node root;
+  try {
+    root = YAML::Load(read_file(file));
+  } catch (const YAML::Exception& e) {
+    throw UsageError(fmt::format("{}: invalid YAML: {}", where(file, e.mark), e.msg));
+  }
+  if (root.IsNull()) return;
+  if (!root.IsMap()) throw UsageError(fmt::format("{}: a config must be a map of sections", where(file, root.Mark())));
+
+  // The base comes first so that this file's keys override it.
+  if (auto ext = root["extends"]) {
+    if (!ext.IsScalar())
+      throw ConfigError(where(file, ext.Mark()), "extends", "expected the path of another config file");
+    load_into(file.parent_path() / ext.as<std::string>(), config, seen);
+  }
+  for (const auto& kv : root) {
+    const auto name = kv.first.as<std::string>();
+    if (name == "extends") continue;
+    GivenValues* section = section_of(config, name);
+    if (section == nullptr)
+      throw ConfigError(where(file, kv.first.Mark()), name,
+                        "unknown section (expected experiment, task, algorithm or extends)");
+    if (kv.second.IsNull()) continue;
+    if (!kv.second.IsMap())
+      throw ConfigError(where(file, kv.second.Mark()), name, "expected a map of key: value");
+    for (const auto& item : kv.second) {
+      const auto key = item.first.as<std::string>();
+      if (!item.second.IsScalar())
+        throw ConfigError(where(file, item.second.Mark()), name + "." + key, "expected a single value");
+      (*section)[key] = GivenValue{item.second.Scalar(), where(file, item.first.Mark())};
+    }
+  }
+}
+
+ParamSchema make_experiment_schema() {
+  ParamSchema s;
+  s.add_string("name", "experiment", "Name of the experiment (used for the default output folder).")
+      .add_int("seed", 1, 0, std::int64_t{1} << 53, "Run seed: the result depends only on the config and this.")
+      .add_int("runs", 1, 1, 10000, "Independent runs; run i uses seed + i and writes into run-NNN/.")
+      .add_int("threads", 0, 0, 1024, "Worker threads for evaluation (0 = all cores). Never changes a result.")
+      .add_string("output", "", "Output folder (default results/<name>).")
+      .add_int("checkpoint_every", 10, 1, 1000000, "Write a checkpoint every this many generations.")
+      .add_int("progress_every", 10, 1, 1000000, "Without a terminal, print a progress line every this many generations.")
+      .add_int("batch_width", 64, 1, 4096, "Episodes advanced in lockstep per batch. Never changes a result.");
+  return s;
+}
+
+}  // namespace
+
+const ParamSchema& experiment_schema() {
+  static const ParamSchema schema = make_experiment_schema();
+  return schema;
+}
+
+ExperimentConfig load_experiment_config(const std::filesystem::path& file) {
+  ExperimentConfig config;
+  config.file = file;
+  std::set<std::filesystem::path> seen;
+  load_into(file, config, seen);
+  return config;
+}
+
+void apply_override(ExperimentConfig& config, const std::string& assignment) {
+  const std::string where = "--set " + assignment;
+  const auto eq = assignment.find('=');
+  const auto dot = assignment.find('.');
+  if (eq == std::string::npos || dot == std::string::npos || dot > eq || dot == 0 || dot + 1 == eq)
+    throw UsageError(fmt::format("{}: expected --set section.key=value (e.g. --set task.lc=1.0)", where));
+  const std::string section = assignment.substr(0, dot);
+  const std::string key = assignment.substr(dot + 1, eq - dot - 1);
+  GivenValues* values = section_of(config, section);
+  if (values == nullptr)
+    throw ConfigError(where, section, "unknown section (expected experiment, task or algorithm)");
+  (*values)[key] = GivenValue{assignment.substr(eq + 1), where};
+}
+
+namespace {
+
+std::pair<std::string, GivenValues> split_name(const GivenValues& section, const std::string& what,
+                                               const std::filesystem::path& file) {
+  GivenValues rest = section;
+  auto it = rest.find("name");
+  if (it == rest.end())
+    throw ConfigError(file.string(), what + ".name", fmt::format("missing: every config names its {}", what));
+  std::string name = it->second.text;
+  rest.erase(it);
+  return {name, rest};
+}
+
+}  // namespace
+
+ResolvedExperiment resolve_experiment(const ExperimentConfig& config, const Registry& registry) {
+  ResolvedExperiment r;
+  r.experiment = experiment_schema().resolve(config.experiment, "experiment");
+  auto [task_name, task_values] = split_name(config.task, "task", config.file);
+  auto [algo_name, algo_values] = split_name(config.algorithm, "algorithm", config.file);
+  auto with_where = [](const GivenValues& section, const std::string& msg) {
+    return UsageError(fmt::format("{}: {}", section.at("name").where, msg));
+  };
+  try {
+    r.task_name = registry.task(task_name).name;
+  } catch (const UsageError& e) {
+    throw with_where(config.task, e.what());
+  }
+  try {
+    r.algorithm_name = registry.algorithm(algo_name).name;
+  } catch (const UsageError& e) {
+    throw with_where(config.algorithm, e.what());
+  }
+  r.task = registry.task(task_name).schema.resolve(task_values, fmt::format("task '{}'", task_name));
+  r.algorithm = registry.algorithm(algo_name).schema.resolve(algo_values, fmt::format("algorithm '{}'", algo_name));
+  return r;
+}
+
+namespace {
+
+void emit_params(YAML::Emitter& out, const Params& p) {
+  for (const auto& [key, value] : p.values()) {
+    out << YAML::Key << key << YAML::Value;
+    if (std::holds_alternative<std::string>(value)) {
+      out << YAML::DoubleQuoted << std::get<std::string>(value);
+    } else {
+      out << format_value(value);
+    }
+  }
+}
+
+}  // namespace
+
+std::string to_yaml(const ResolvedExperiment& r) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "experiment" << YAML::Value << YAML::BeginMap;
+  emit_params(out, r.experiment);
+  out << YAML::EndMap;
+  out << YAML::Key << "task" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << r.task_name;
+  emit_params(out, r.task);
+  out << YAML::EndMap;
+  out << YAML::Key << "algorithm" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << r.algorithm_name;
+  emit_params(out, r.algorithm);
+  out << YAML::EndMap;
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace neuroevo

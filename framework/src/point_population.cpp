@@ -1,0 +1,54 @@
+#include "neuroevo/point_population.hpp"
+
+#include <algorithm>
+
+namespace neuroevo {
+
+PointPopulation::PointPopulation(const Task& task, int size, Rng& rng) {
+  points_.reserve(static_cast<std::size_t>(size));
+  for (int i = 0; i < size; ++i) points_.push_back({next_id_++, task.initial_point(rng)});
+}
+
+std::span<const IdentifiedPoint> PointPopulation::replace(const Task& task, int gap, Rng& rng) {
+  const auto n = points_.size();
+  const auto g = std::min(static_cast<std::size_t>(std::max(gap, 0)), n == 0 ? 0 : n - 1);
+  // Remove g points chosen uniformly without replacement (partial Fisher–Yates), keeping the survivors' order.
+  std::vector<std::size_t> index(n);
+  for (std::size_t i = 0; i < n; ++i) index[i] = i;
+  for (std::size_t i = 0; i < g; ++i) std::swap(index[i], index[i + rng.below(n - i)]);
+  std::vector<std::uint8_t> removed(n, 0);
+  for (std::size_t i = 0; i < g; ++i) removed[index[i]] = 1;
+  std::vector<IdentifiedPoint> survivors;
+  survivors.reserve(n);
+  for (std::size_t i = 0; i < n; ++i)
+    if (removed[i] == 0) survivors.push_back(std::move(points_[i]));
+  std::vector<Point> parents;
+  parents.reserve(survivors.size());
+  for (const auto& s : survivors) parents.push_back(s.point);
+  points_ = std::move(survivors);
+  for (std::size_t i = 0; i < g; ++i) points_.push_back({next_id_++, task.offspring_point(parents, rng)});
+  return std::span<const IdentifiedPoint>(points_).subspan(points_.size() - g);
+}
+
+std::vector<Point> PointPopulation::values() const {
+  std::vector<Point> v;
+  v.reserve(points_.size());
+  for (const auto& p : points_) v.push_back(p.point);
+  return v;
+}
+
+nlohmann::json PointPopulation::to_json() const {
+  nlohmann::json pts = nlohmann::json::array();
+  for (const auto& p : points_) pts.push_back({{"id", p.id}, {"values", p.point.values}});
+  return {{"next_id", next_id_}, {"points", pts}};
+}
+
+PointPopulation PointPopulation::from_json(const nlohmann::json& j) {
+  PointPopulation pop;
+  pop.next_id_ = j.at("next_id").get<std::uint64_t>();
+  for (const auto& p : j.at("points"))
+    pop.points_.push_back({p.at("id").get<std::uint64_t>(), Point{p.at("values").get<std::vector<double>>()}});
+  return pop;
+}
+
+}  // namespace neuroevo

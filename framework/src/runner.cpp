@@ -1,0 +1,305 @@
+#include "neuroevo/runner.hpp"
+
+#include <chrono>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "neuroevo/algorithm.hpp"
+#include "neuroevo/config.hpp"
+#include "neuroevo/errors.hpp"
+#include "neuroevo/evaluator.hpp"
+#include "neuroevo/io.hpp"
+#include "neuroevo/registry.hpp"
+#include "progress.hpp"
+
+namespace neuroevo {
+
+std::atomic<bool>& stop_requested() {
+  static std::atomic<bool> flag{false};
+  return flag;
+}
+
+namespace {
+
+constexpr const char* kCheckpointFormat = "neuroevo-checkpoint";
+constexpr int kCheckpointVersion = 1;
+
+std::filesystem::path output_folder(const ResolvedExperiment& r) {
+  const auto& out = r.experiment.get_string("output");
+  return out.empty() ? std::filesystem::path("results") / r.experiment.get_string("name") : std::filesystem::path(out);
+}
+
+bool folder_has_files(const std::filesystem::path& dir) {
+  std::error_code ec;
+  return std::filesystem::exists(dir, ec) && !std::filesystem::is_empty(dir, ec);
+}
+
+// The config of one run: the experiment's with its own seed and runs = 1, so each run folder can be resumed alone.
+ExperimentConfig single_run_config(ExperimentConfig config, std::uint64_t seed) {
+  config.experiment["seed"] = GivenValue{std::to_string(seed), "run seed"};
+  config.experiment["runs"] = GivenValue{"1", "run seed"};
+  return config;
+}
+
+// What a checkpoint must match to be resumed: everything that can change a result (not threads, batch width,
+// output folder or display settings).
+std::string run_identity(const ResolvedExperiment& r) {
+  nlohmann::json experiment = r.experiment.to_json();
+  for (const char* key : {"threads", "batch_width", "output", "progress_every", "checkpoint_every"}) experiment.erase(key);
+  return nlohmann::json{{"experiment", experiment},
+                        {"task", r.task_name},
+                        {"task_params", r.task.to_json()},
+                        {"algorithm", r.algorithm_name},
+                        {"algorithm_params", r.algorithm.to_json()}}
+      .dump();
+}
+
+class SingleRun {
+ public:
+  SingleRun(const ResolvedExperiment& resolved, std::filesystem::path dir, bool progress)
+      : resolved_(resolved),
+        dir_(std::move(dir)),
+        progress_enabled_(progress),
+        task_(Registry::global().task(resolved.task_name).create(resolved.task)),
+        algorithm_(Registry::global().algorithm(resolved.algorithm_name).create(resolved.algorithm)),
+        evaluator_(*task_, resolved.experiment.get_int32("threads"), resolved.experiment.get_int32("batch_width")),
+        seed_(static_cast<std::uint64_t>(resolved.experiment.get_int("seed"))),
+        ctx_{*task_, evaluator_, seed_} {}
+
+  // Runs to the end (or until stopped). Returns true when the run finished.
+  bool run(bool resuming, std::optional<int> stop_after, nlohmann::json& summary) {
+    const std::string identity = run_identity(resolved_);
+    int generation = 0;
+    if (resuming && std::filesystem::exists(dir_ / "checkpoint.json")) {
+      generation = restore(identity);
+    } else {
+      algorithm_->initialize(ctx_);
+    }
+    if (!resuming) write_file_atomic(dir_ / "config.yaml", to_yaml(resolved_));
+    if (resuming && std::filesystem::exists(dir_ / "summary.json") && generation >= algorithm_->planned_generations()) {
+      summary = read_json(dir_ / "summary.json", "summary");
+      return true;
+    }
+
+    const int planned = algorithm_->planned_generations();
+    Progress progress(progress_enabled_, resolved_.experiment.get_int32("progress_every"), generation, planned);
+    const auto evaluations_at_start = evaluator_.counts().evaluations;
+    const auto started = std::chrono::steady_clock::now();
+    const int checkpoint_every = resolved_.experiment.get_int32("checkpoint_every");
+    bool stopped = false;
+    while (generation < planned && !algorithm_->finished_early()) {
+      const GenerationReport report = algorithm_->run_generation(ctx_, generation);
+      ++generation;
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      log_generation(generation, report, wall_before_ + elapsed);
+      const auto evaluated = static_cast<double>(evaluator_.counts().evaluations - evaluations_at_start);
+      progress.update(generation, report.best_fitness, elapsed > 0 ? evaluated / elapsed : 0.0);
+      const bool stop = stop_requested().load() || (stop_after && generation >= *stop_after);
+      if (stop || generation % checkpoint_every == 0 || generation == planned)
+        checkpoint(identity, generation, wall_before_ + elapsed);
+      if (stop && generation < planned) {
+        stopped = true;
+        break;
+      }
+    }
+    progress.finish();
+    const double wall = wall_before_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (stopped) return false;
+    checkpoint(identity, generation, wall);
+    summary = finish(generation, wall);
+    return true;
+  }
+
+  const Task& task() const { return *task_; }
+
+ private:
+  int restore(const std::string& identity) {
+    const auto file = dir_ / "checkpoint.json";
+    const nlohmann::json cp = read_json(file, "checkpoint");
+    try {
+      if (cp.at("format") != kCheckpointFormat || cp.at("version") != kCheckpointVersion)
+        throw UsageError(fmt::format("{}: not a neuroevo checkpoint of version {}", file.string(), kCheckpointVersion));
+      if (cp.at("identity").get<std::string>() != identity)
+        throw UsageError(fmt::format("{}: the checkpoint was written by a different config than {}", file.string(),
+                                     (dir_ / "config.yaml").string()));
+      algorithm_->load_state(cp.at("algorithm"), ctx_);
+      evaluator_.load(cp.at("evaluator"));
+      wall_before_ = cp.at("wall_seconds").get<double>();
+      const int generation = cp.at("generation").get<int>();
+      truncate_log(generation);
+      return generation;
+    } catch (const nlohmann::json::exception& e) {
+      throw UsageError(fmt::format("{}: corrupt checkpoint: {}", file.string(), e.what()));
+    }
+  }
+
+  // Keeps the header and the rows of generations up to the checkpoint (later rows are redone).
+  void truncate_log(int generation) {
+    const auto file = dir_ / "generations.csv";
+    if (!std::filesystem::exists(file)) return;
+    std::istringstream in(read_file(file));
+    std::string line;
+    std::string kept;
+    int row = 0;
+    while (std::getline(in, line)) {
+      if (row++ > generation) break;
+      kept += line + "\n";
+    }
+    write_file_atomic(file, kept);
+    header_written_ = row > 0;
+  }
+
+  void log_generation(int generation, const GenerationReport& r, double wall) {
+    const auto file = dir_ / "generations.csv";
+    std::ofstream out(file, std::ios::app);
+    if (!out) throw std::runtime_error(fmt::format("cannot write {}", file.string()));
+    if (!header_written_ && (!std::filesystem::exists(file) || std::filesystem::file_size(file) == 0)) {
+      out << "generation,evaluations,episodes,simulation_steps,best_fitness,mean_fitness,champion_fitness";
+      for (const auto& [name, value] : r.extra) out << ',' << name;
+      out << ",wall_seconds\n";
+    }
+    header_written_ = true;
+    const auto& c = evaluator_.counts();
+    out << fmt::format("{},{},{},{},{},{},{}", generation, c.evaluations, c.episodes, c.simulation_steps,
+                       r.best_fitness, r.mean_fitness, algorithm_->champion_fitness());
+    for (const auto& [name, value] : r.extra) out << ',' << fmt::format("{}", value);
+    out << fmt::format(",{:.3f}\n", wall);
+  }
+
+  void checkpoint(const std::string& identity, int generation, double wall) {
+    nlohmann::json cp = {{"format", kCheckpointFormat}, {"version", kCheckpointVersion},
+                         {"identity", identity},        {"generation", generation},
+                         {"wall_seconds", wall},         {"algorithm", algorithm_->save_state()},
+                         {"evaluator", evaluator_.save()}};
+    write_file_atomic(dir_ / "checkpoint.json", cp.dump() + "\n");
+  }
+
+  nlohmann::json finish(int generation, double wall) {
+    const Policy& champion = algorithm_->champion();
+    write_json_atomic(dir_ / "champion.json", champion.to_json());
+    algorithm_->write_artifacts(dir_);
+    const auto& c = evaluator_.counts();
+    nlohmann::json s = {{"algorithm", resolved_.algorithm_name},
+                        {"task", resolved_.task_name},
+                        {"seed", seed_},
+                        {"generations", generation},
+                        {"levels", algorithm_->levels()},
+                        {"evaluations", c.evaluations},
+                        {"episodes", c.episodes},
+                        {"simulation_steps", c.simulation_steps},
+                        {"wall_seconds", wall},
+                        {"champion_fitness", algorithm_->champion_fitness()}};
+    if (auto point = task_->success_point()) {
+      const std::vector<Point> one{*point};
+      s["solved"] = run_episodes(*task_, champion, one).front().solved;
+      s["evaluations_to_solve"] =
+          c.evaluations_to_solve ? nlohmann::json(*c.evaluations_to_solve) : nlohmann::json(nullptr);
+    }
+    const nlohmann::json report = task_->report(champion, &dir_);
+    for (const auto& [k, v] : report.items()) s[k] = v;
+    write_json_atomic(dir_ / "summary.json", s);
+    headline_ = task_->headline(report);
+    return s;
+  }
+
+ public:
+  const std::string& headline() const { return headline_; }
+
+ private:
+  const ResolvedExperiment& resolved_;
+  std::filesystem::path dir_;
+  bool progress_enabled_;
+  std::unique_ptr<Task> task_;
+  std::unique_ptr<Algorithm> algorithm_;
+  Evaluator evaluator_;
+  std::uint64_t seed_;
+  RunContext ctx_;
+  double wall_before_ = 0.0;
+  bool header_written_ = false;
+  std::string headline_;
+};
+
+void print_result(const nlohmann::json& s, const std::string& headline, const std::filesystem::path& dir) {
+  fmt::print("run finished: {} on {}, seed {}: {} generations, {} evaluations, {} episodes, {:.1f} s\n",
+             s.at("algorithm").get<std::string>(), s.at("task").get<std::string>(), s.at("seed").get<std::uint64_t>(),
+             s.at("generations").get<int>(), s.at("evaluations").get<std::uint64_t>(),
+             s.at("episodes").get<std::uint64_t>(), s.at("wall_seconds").get<double>());
+  if (!headline.empty()) fmt::print("{}\n", headline);
+  fmt::print("results in {}/ (summary.json, generations.csv, champion.json, config.yaml)\n", dir.string());
+}
+
+}  // namespace
+
+RunOutcome run_experiment(const RunOptions& options) {
+  ExperimentConfig config;
+  const bool resuming = options.resume.has_value();
+  if (resuming) {
+    if (!options.config.empty() || !options.sets.empty() || options.seed || options.out)
+      throw UsageError("--resume continues a run with the config it was started with: give no CONFIG, --set, --seed "
+                       "or --out (--threads is allowed: it never changes a result)");
+    const auto cfg = *options.resume / "config.yaml";
+    if (!std::filesystem::exists(cfg))
+      throw UsageError(fmt::format("{}: not a run folder (there is no config.yaml)", options.resume->string()));
+    config = load_experiment_config(cfg);
+    config.experiment["output"] = GivenValue{options.resume->string(), "--resume"};
+  } else {
+    if (options.config.empty()) throw UsageError("run: give a CONFIG.yaml (or --resume DIR)");
+    config = load_experiment_config(options.config);
+    for (const auto& s : options.sets) apply_override(config, s);
+    if (options.seed) config.experiment["seed"] = GivenValue{std::to_string(*options.seed), "--seed"};
+    if (options.out) config.experiment["output"] = GivenValue{options.out->string(), "--out"};
+  }
+  if (options.threads) config.experiment["threads"] = GivenValue{std::to_string(*options.threads), "--threads"};
+
+  const ResolvedExperiment resolved = resolve_experiment(config, Registry::global());
+  const auto out = output_folder(resolved);
+  // Build the plug-ins once before anything is written: a parameter combination the task or algorithm rejects
+  // fails here, with the output folder untouched.
+  {
+    auto task = Registry::global().task(resolved.task_name).create(resolved.task);
+    auto algorithm = Registry::global().algorithm(resolved.algorithm_name).create(resolved.algorithm);
+  }
+  if (!resuming && folder_has_files(out))
+    throw UsageError(fmt::format("output folder {} already holds files: choose another with --out, or continue that "
+                                 "run with --resume {}",
+                                 out.string(), out.string()));
+
+  const int runs = resolved.experiment.get_int32("runs");
+  const auto base_seed = static_cast<std::uint64_t>(resolved.experiment.get_int("seed"));
+  RunOutcome outcome;
+  outcome.out_dir = out;
+  std::filesystem::create_directories(out);
+  if (runs == 1) {
+    SingleRun run(resolved, out, options.progress);
+    const bool done = run.run(resuming, options.stop_after, outcome.summary);
+    outcome.interrupted = !done;
+    if (done) print_result(outcome.summary, run.headline(), out);
+    return outcome;
+  }
+
+  if (!resuming) write_file_atomic(out / "config.yaml", to_yaml(resolved));
+  nlohmann::json all = nlohmann::json::array();
+  for (int i = 0; i < runs; ++i) {
+    const auto dir = out / fmt::format("run-{:03}", i);
+    const bool resume_this = resuming && folder_has_files(dir);
+    const ResolvedExperiment one =
+        resolve_experiment(single_run_config(config, base_seed + static_cast<std::uint64_t>(i)), Registry::global());
+    std::filesystem::create_directories(dir);
+    SingleRun run(one, dir, options.progress);
+    nlohmann::json summary;
+    if (!run.run(resume_this, options.stop_after, summary)) {
+      outcome.interrupted = true;
+      return outcome;
+    }
+    print_result(summary, run.headline(), dir);
+    all.push_back(summary);
+  }
+  outcome.summary = {{"runs", all}};
+  write_json_atomic(out / "runs.json", outcome.summary);
+  return outcome;
+}
+
+}  // namespace neuroevo

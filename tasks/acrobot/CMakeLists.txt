@@ -1,0 +1,5 @@
+neuroevo_add_builtin(neuroevo_task_acrobot SOURCES
+  acrobot_dynamics.cpp
+  capture_region.cpp
+  acrobot_task.cpp
+)

@@ -1,0 +1,257 @@
+#include "acrobot_task.hpp"
+
+#include <algorithm>
+#include <fstream>
+
+#include <fmt/format.h>
+
+#include "neuroevo/errors.hpp"
+#include "neuroevo/policy.hpp"
+#include "neuroevo/registry.hpp"
+#include "neuroevo/trajectory.hpp"
+
+namespace neuroevo::acrobot {
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+State start_state(const Point& p) {
+  if (p.values.size() == 4) return {wrap_0_2pi(p.values[0]), wrap_pi(p.values[1]), p.values[2], p.values[3]};
+  return {wrap_0_2pi(p.values.at(0)), 0.0, 0.0, 0.0};
+}
+
+// Episodes of one policy from many starts, advanced in lockstep; state stored structure-of-arrays.
+class AcrobotBatch final : public EpisodeBatch {
+ public:
+  AcrobotBatch(const Settings& s, std::span<const Point> points)
+      : s_(s),
+        n_(static_cast<int>(points.size())),
+        obs_(n_, 4),
+        active_(points.size(), 1),
+        steps_(points.size(), 0),
+        best_(points.size(), 0.0),
+        solved_(points.size(), 0),
+        last_(points.size()),
+        torque_(points.size(), 0.0) {
+    for (int i = 0; i < n_; ++i) {
+      const State x = start_state(points[static_cast<std::size_t>(i)]);
+      for (int j = 0; j < 4; ++j) obs_(i, j) = x[static_cast<std::size_t>(j)];
+    }
+  }
+
+  int lanes() const override { return n_; }
+  const Observations& observations() const override { return obs_; }
+  std::span<const std::uint8_t> active() const override { return active_; }
+
+  void step(std::span<const int> actions) override {
+    static constexpr std::array<double, 3> kTorque{-1.0, 0.0, 1.0};
+    for (int i = 0; i < n_; ++i) {
+      const auto u = static_cast<std::size_t>(i);
+      if (active_[u] == 0) continue;
+      const int a = std::clamp(actions[u], 0, 2);
+      torque_[u] = kTorque[static_cast<std::size_t>(a)];
+      const State x = decide(s_.physics, {obs_(i, 0), obs_(i, 1), obs_(i, 2), obs_(i, 3)}, torque_[u]);
+      for (int j = 0; j < 4; ++j) obs_(i, j) = x[static_cast<std::size_t>(j)];
+      const int ts = ++steps_[u];
+      last_[u] = reward_terms(s_.region, s_.duration, x, ts, s_.max_steps);
+      best_[u] = std::max(best_[u], last_[u].reward);  // G = max over t (Eq. 5)
+      if (last_[u].in_capture) {
+        solved_[u] = 1;
+        active_[u] = 0;
+      } else if (ts >= s_.max_steps) {
+        active_[u] = 0;
+      }
+    }
+  }
+
+  double last_reward(int lane) const override { return last_[static_cast<std::size_t>(lane)].reward; }
+
+  Outcome outcome(int lane) const override {
+    const auto u = static_cast<std::size_t>(lane);
+    return {best_[u], solved_[u] != 0, steps_[u]};
+  }
+
+  std::vector<std::string> info_names() const override {
+    return {"theta1", "theta2", "dtheta1", "dtheta2", "action", "Fp", "Fv", "Fd", "G", "in_capture_region"};
+  }
+
+  void info(int lane, std::span<double> out) const override {
+    const auto u = static_cast<std::size_t>(lane);
+    const auto& t = last_[u];
+    const std::array<double, 10> v{obs_(lane, 0), obs_(lane, 1), obs_(lane, 2), obs_(lane, 3), torque_[u],
+                                   t.fp,          t.fv,          t.fd,          best_[u],      t.in_capture ? 1.0 : 0.0};
+    std::copy_n(v.begin(), std::min(out.size(), v.size()), out.begin());
+  }
+
+ private:
+  const Settings& s_;
+  int n_;
+  Observations obs_;
+  std::vector<std::uint8_t> active_;
+  std::vector<int> steps_;
+  std::vector<double> best_;
+  std::vector<std::uint8_t> solved_;
+  std::vector<RewardTerms> last_;
+  std::vector<double> torque_;
+};
+
+}  // namespace
+
+Settings Settings::from(const Params& p) {
+  Settings s;
+  s.physics.m1 = p.get_double("m1");
+  s.physics.m2 = p.get_double("m2");
+  s.physics.l1 = p.get_double("l1");
+  s.physics.l2 = p.get_double("l2");
+  s.physics.lc1 = s.physics.lc2 = p.get_double("lc");
+  s.physics.i1 = p.get_double("i1");
+  s.physics.i2 = p.get_double("i2");
+  s.physics.g = p.get_double("g");
+  s.physics.dt = p.get_double("dt");
+  s.physics.substeps = p.get_int32("substeps");
+  s.physics.clip_velocity = p.get_bool("clip_velocity");
+  s.region.position_tolerance = p.get_double("position_tolerance");
+  s.region.velocity_tolerance = p.get_double("velocity_tolerance");
+  s.region.velocity_limit = p.get_double("velocity_limit");
+  s.region.velocity_rule = p.get_string("velocity_rule") == "all" ? VelocityRule::All : VelocityRule::Any;
+  s.duration = p.get_string("duration_reward") == "as_printed" ? DurationReward::AsPrinted : DurationReward::Faster;
+  s.max_steps = p.get_int32("max_steps");
+  s.p_pf = p.get_double("p_pf");
+  s.offset = p.get_double("offset");
+  s.start_theta1 = p.get_double("start_theta1");
+  s.test_points = p.get_int32("test_points");
+  if (s.physics.lc1 > s.physics.l1)
+    throw UsageError(fmt::format("acrobot: lc ({}) must not exceed the link length l1 ({})", s.physics.lc1, s.physics.l1));
+  return s;
+}
+
+ParamSchema schema(Variant v) {
+  ParamSchema s;
+  s.add_double("m1", 1.0, 0.01, 100.0, "Mass of link 1 (kg).")
+      .add_double("m2", 1.0, 0.01, 100.0, "Mass of link 2 (kg).")
+      .add_double("l1", 1.0, 0.01, 100.0, "Length of link 1 (m), Table 1.")
+      .add_double("l2", 1.0, 0.01, 100.0, "Length of link 2 (m), Table 1.")
+      .add_double("lc", 0.5, 0.01, 100.0, "Distance to each link's centre of mass (m); Table 1 prints 1.0 (SPEC §3).")
+      .add_double("i1", 1.0, 0.001, 100.0, "Moment of inertia of link 1, Table 1.")
+      .add_double("i2", 1.0, 0.001, 100.0, "Moment of inertia of link 2, Table 1.")
+      .add_double("g", 9.8, 0.0, 100.0, "Gravitational acceleration, Table 1.")
+      .add_double("dt", 0.05, 1e-5, 1.0, "RK4 integration step (s), Table 1.")
+      .add_int("substeps", 4, 1, 1000, "Integration steps per decision (5 Hz control at dt = 0.05).")
+      .add_int("max_steps", 200, 1, 100000, "D_max: decisions per episode at most, Table 1.")
+      .add_bool("clip_velocity", false, "Clip velocities to Gymnasium's 4π and 9π rad/s (SPEC §3: off).")
+      .add_double("position_tolerance", 0.3, 0.0, 3.2, "Capture region: θ1 and θ1+θ2 within π/2 ± this (rad).")
+      .add_double("velocity_tolerance", 0.3, 0.0, 100.0, "Capture region: velocities below this are small (rad/s).")
+      .add_double("velocity_limit", 2.0, 0.0, 100.0, "Eq. 3: F_v = 0 when a velocity exceeds this (rad/s).")
+      .add_choice("velocity_rule", "any", {"any", "all"},
+                  "Eq. 3 'small': any = |θ̇1|<tol or |θ̇2|<tol as printed; all = both (SPEC §3).")
+      .add_choice("duration_reward", "faster", {"faster", "as_printed"},
+                  "Eq. 4: faster = (D_max − t_s)/D_max (SPEC decision); as_printed = t_s/D_max.")
+      .add_double("p_pf", 0.5, 0.0, 1.0, "Probability a new point is the swing-up start (§3.5).")
+      .add_double("offset", 0.05, 0.0, 3.2, "Offspring point: parent θ1 ± this (rad), sign at random (§3.5).")
+      .add_double("start_theta1", kHanging, 0.0, kTwoPi, "The swing-up start θ1 (rad); 3π/2 hangs straight down.")
+      .add_int("test_points", 200, 1, 100000, "Test set: starts θ1 = k·2π/N, k = 0…N−1 (§3.4).");
+  if (v == Variant::Generalization) s.set_default("p_pf", 0.0);
+  if (v == Variant::Handstand) s.set_default("p_pf", 1.0);
+  return s;
+}
+
+std::vector<std::string> AcrobotTask::observation_names() const { return {"theta1", "theta2", "dtheta1", "dtheta2"}; }
+
+std::unique_ptr<EpisodeBatch> AcrobotTask::start(std::span<const Point> points) const {
+  return std::make_unique<AcrobotBatch>(s_, points);
+}
+
+Point AcrobotTask::initial_point(Rng& rng) const {
+  if (rng.bernoulli(s_.p_pf)) return Point{{s_.start_theta1}};
+  return Point{{rng.uniform(0.0, kTwoPi)}};
+}
+
+Point AcrobotTask::offspring_point(std::span<const Point> survivors, Rng& rng) const {
+  if (rng.bernoulli(s_.p_pf) || survivors.empty()) return Point{{s_.start_theta1}};
+  const Point& parent = survivors[rng.below(survivors.size())];
+  const double sign = rng.bernoulli(0.5) ? 1.0 : -1.0;
+  return Point{{wrap_0_2pi(parent.values.at(0) + sign * s_.offset)}};
+}
+
+std::vector<Point> AcrobotTask::test_points() const {
+  std::vector<Point> pts;
+  for (int k = 0; k < s_.test_points; ++k) pts.push_back(Point{{k * kTwoPi / s_.test_points}});
+  return pts;
+}
+
+bool AcrobotTask::is_trivial(const Point& p) const {
+  return angular_distance(p.values.at(0), kUpright) <= s_.region.position_tolerance;
+}
+
+Point AcrobotTask::parse_point(const std::string& text) const {
+  Point p = Task::parse_point(text);
+  if (p.values.size() != 1 && p.values.size() != 4)
+    throw UsageError(fmt::format("acrobot start '{}': give θ1, or θ1,θ2,θ̇1,θ̇2", text));
+  return p;
+}
+
+nlohmann::json AcrobotTask::report(const Policy& champion, const std::filesystem::path* out_dir) const {
+  nlohmann::json r;
+  const Point start = *success_point();
+  const std::vector<Point> one{start};
+  const Outcome swing = run_episodes(*this, champion, one).front();
+  r["swing_up_steps"] = swing.solved ? nlohmann::json(swing.steps) : nlohmann::json(nullptr);
+  r["swing_up_fitness"] = swing.fitness;
+
+  const auto tests = test_points();
+  const auto outcomes = run_episodes(*this, champion, tests);
+  int solved = 0, solved_non_trivial = 0, non_trivial = 0;
+  for (std::size_t k = 0; k < tests.size(); ++k) {
+    const bool trivial = is_trivial(tests[k]);
+    non_trivial += trivial ? 0 : 1;
+    solved += outcomes[k].solved ? 1 : 0;
+    solved_non_trivial += (outcomes[k].solved && !trivial) ? 1 : 0;
+  }
+  r["test_points"] = tests.size();
+  r["test_non_trivial"] = non_trivial;
+  r["test_solved"] = solved;
+  r["test_solved_non_trivial"] = solved_non_trivial;
+
+  if (out_dir != nullptr) {
+    std::ofstream traj(*out_dir / "champion_trajectory.csv");
+    write_policy_trajectory(traj, *this, champion, start);
+    std::ofstream test(*out_dir / "champion_test.csv");
+    test << "theta1,trivial,solved,steps,fitness\n";
+    for (std::size_t k = 0; k < tests.size(); ++k)
+      test << fmt::format("{},{},{},{},{}\n", tests[k].values[0], is_trivial(tests[k]) ? 1 : 0,
+                          outcomes[k].solved ? 1 : 0, outcomes[k].steps, outcomes[k].fitness);
+  }
+  return r;
+}
+
+std::string AcrobotTask::headline(const nlohmann::json& r) const {
+  std::string swing =
+      r.at("swing_up_steps").is_null()
+          ? fmt::format("swing-up: the champion does not reach the capture region from θ1 = {:.4f} within {} decisions "
+                        "(G = {:.4f})",
+                        s_.start_theta1, s_.max_steps, r.at("swing_up_fitness").get<double>())
+          : fmt::format("swing-up: the champion reaches the capture region in {} decisions (Boone's A*: 82; paper's "
+                        "SBB: 80)",
+                        r.at("swing_up_steps").get<int>());
+  return swing + fmt::format("\ntest set: {}/{} starts solved, {}/{} non-trivial",
+                             r.at("test_solved").get<int>(), r.at("test_points").get<int>(),
+                             r.at("test_solved_non_trivial").get<int>(), r.at("test_non_trivial").get<int>());
+}
+
+namespace {
+
+void register_acrobot(Registry& r) {
+  auto add = [&r](const char* name, const char* summary, Variant v) {
+    r.add_task({name, summary, schema(v),
+                [](const Params& p) -> std::unique_ptr<Task> { return std::make_unique<AcrobotTask>(Settings::from(p)); },
+                ""});
+  };
+  add("acrobot_handstand", "Acrobot handstand (Spong, RK4): dynamics and reward from a chosen start", Variant::Handstand);
+  add("acrobot_swingup", "Acrobot handstand from the hanging start; points biased to it (p_pf = 0.5)", Variant::SwingUp);
+  add("acrobot_generalization", "Acrobot handstand from uniform starts; judged on 200 test starts", Variant::Generalization);
+}
+
+}  // namespace
+}  // namespace neuroevo::acrobot
+
+NEUROEVO_REGISTER(neuroevo::acrobot::register_acrobot)

@@ -1,0 +1,67 @@
+#pragma once
+// The Acrobot handstand family (paper §3, SPEC §3):
+//   acrobot_handstand       the bare task (dynamics + reward) from a caller-chosen start
+//   acrobot_swingup         point population biased to the hanging start (p_pf = 0.5)
+//   acrobot_generalization  uniform starts (p_pf = 0), judged on 200 equally spaced starts
+// A point is θ1 (θ2 = 0, velocities 0), or a full state θ1, θ2, θ̇1, θ̇2.
+#include <memory>
+#include <numbers>
+#include <vector>
+
+#include "acrobot_dynamics.hpp"
+#include "capture_region.hpp"
+#include "neuroevo/params.hpp"
+#include "neuroevo/task.hpp"
+
+namespace neuroevo::acrobot {
+
+constexpr double kHanging = 3.0 * std::numbers::pi / 2.0;  // the swing-up start, θ1 = 3π/2
+constexpr double kUpright = std::numbers::pi / 2.0;
+
+enum class Variant { Handstand, SwingUp, Generalization };
+
+struct Settings {
+  Physics physics;
+  CaptureRegion region;
+  DurationReward duration = DurationReward::Faster;
+  int max_steps = 200;       // D_max
+  double p_pf = 0.5;         // probability a new point is the swing-up start
+  double offset = 0.05;      // ± offset of an offspring point from its parent
+  double start_theta1 = kHanging;
+  int test_points = 200;
+
+  static Settings from(const Params& p);
+};
+
+ParamSchema schema(Variant v);
+
+class AcrobotTask final : public Task {
+ public:
+  explicit AcrobotTask(Settings s) : s_(s) {}
+
+  int observation_size() const override { return 4; }
+  std::vector<std::string> observation_names() const override;
+  int num_actions() const override { return 3; }
+  std::vector<double> action_values() const override { return {-1.0, 0.0, 1.0}; }
+  int max_steps() const override { return s_.max_steps; }
+
+  std::unique_ptr<EpisodeBatch> start(std::span<const Point> points) const override;
+
+  Point initial_point(Rng& rng) const override;
+  Point offspring_point(std::span<const Point> survivors, Rng& rng) const override;
+  std::vector<Point> test_points() const override;
+  std::optional<Point> success_point() const override { return Point{{s_.start_theta1}}; }
+  Point parse_point(const std::string& text) const override;
+
+  nlohmann::json report(const Policy& champion, const std::filesystem::path* out_dir) const override;
+  std::string headline(const nlohmann::json& report) const override;
+
+  // Test points within the position tolerance of upright: doing nothing already solves them.
+  bool is_trivial(const Point& p) const;
+  const Settings& settings() const { return s_; }
+
+ private:
+  Settings s_;
+};
+
+}  // namespace neuroevo::acrobot
