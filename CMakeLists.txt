@@ -31,6 +31,10 @@ find_package(spdlog REQUIRED)
 add_library(neuroevo_warnings INTERFACE)
 target_compile_options(neuroevo_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                                    -Wno-sign-conversion -ffp-contract=off)
+# GCC 12 reports false -Wrestrict positives inside libstdc++ for `"literal" + std::string` (GCC PR 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(neuroevo_warnings INTERFACE -Wno-restrict)
+endif()
 if(NEUROEVO_WERROR)
   target_compile_options(neuroevo_warnings INTERFACE -Werror)
 endif()

@@ -1,0 +1,40 @@
+include(GoogleTest)
+find_package(GTest REQUIRED)
+
+# Plug-in fixtures: built exactly as an outside plug-in (a MODULE library against the SDK target only).
+add_library(line_task_plugin MODULE plugin_fixture/line_task.cpp)
+target_link_libraries(line_task_plugin PRIVATE neuroevo::framework neuroevo_warnings)
+add_library(bad_abi_plugin MODULE plugin_fixture/bad_abi.cpp)
+target_link_libraries(bad_abi_plugin PRIVATE neuroevo::framework neuroevo_warnings)
+add_library(not_a_plugin MODULE plugin_fixture/not_a_plugin.cpp)
+target_link_libraries(not_a_plugin PRIVATE neuroevo_warnings)
+set_target_properties(line_task_plugin bad_abi_plugin not_a_plugin PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test-plugins PREFIX "")
+
+add_library(neuroevo_test_support STATIC support/cli.cpp)
+target_include_directories(neuroevo_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(neuroevo_test_support PUBLIC neuroevo::framework GTest::gtest PRIVATE neuroevo_warnings)
+target_compile_definitions(neuroevo_test_support PUBLIC
+  NEUROEVO_BIN="$<TARGET_FILE:neuroevo>"
+  NEUROEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  NEUROEVO_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test-plugins")
+add_dependencies(neuroevo_test_support neuroevo line_task_plugin bad_abi_plugin not_a_plugin)
+
+# One small executable per component (pagmo2 style); each links the built-in plug-ins so the registry is complete.
+function(neuroevo_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE neuroevo_test_support neuroevo::framework GTest::gtest_main neuroevo_warnings
+                                        TBB::tbb yaml-cpp fmt::fmt)
+  neuroevo_link_builtins(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+neuroevo_test(test_random)
+neuroevo_test(test_params_config)
+neuroevo_test(test_acrobot)
+neuroevo_test(test_evaluator)
+neuroevo_test(test_random_search)
+neuroevo_test(test_conformance)
+neuroevo_test(test_cli)
+neuroevo_test(test_runner)
+neuroevo_test(test_plugin)

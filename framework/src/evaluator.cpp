@@ -90,6 +90,10 @@ OutcomeTable Evaluator::evaluate(std::span<const Candidate> candidates, std::spa
   return table;
 }
 
+void Evaluator::record_solution() {
+  if (!counts_.evaluations_to_solve) counts_.evaluations_to_solve = counts_.evaluations;
+}
+
 void Evaluator::retain(std::span<const std::uint64_t> live_policies, std::span<const IdentifiedPoint> live_points) {
   const std::set<std::uint64_t> policies(live_policies.begin(), live_policies.end());
   std::set<std::uint64_t> point_ids;

@@ -67,7 +67,8 @@ class SingleRun {
         algorithm_(Registry::global().algorithm(resolved.algorithm_name).create(resolved.algorithm)),
         evaluator_(*task_, resolved.experiment.get_int32("threads"), resolved.experiment.get_int32("batch_width")),
         seed_(static_cast<std::uint64_t>(resolved.experiment.get_int("seed"))),
-        ctx_{*task_, evaluator_, seed_} {}
+        ctx_{*task_, evaluator_, seed_},
+        success_(task_->success_point()) {}
 
   // Runs to the end (or until stopped). Returns true when the run finished.
   bool run(bool resuming, std::optional<int> stop_after, nlohmann::json& summary) {
@@ -93,6 +94,7 @@ class SingleRun {
     while (generation < planned && !algorithm_->finished_early()) {
       const GenerationReport report = algorithm_->run_generation(ctx_, generation);
       ++generation;
+      check_solution();
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       log_generation(generation, report, wall_before_ + elapsed);
       const auto evaluated = static_cast<double>(evaluator_.counts().evaluations - evaluations_at_start);
@@ -134,6 +136,15 @@ class SingleRun {
     } catch (const nlohmann::json::exception& e) {
       throw UsageError(fmt::format("{}: corrupt checkpoint: {}", file.string(), e.what()));
     }
+  }
+
+  // SPEC §2 evaluations_to_solve: the evaluator sees solving outcomes on the success point among the training points;
+  // a champion that solves it without that point being in the sample is caught here, once per generation (a
+  // diagnostic episode, not counted in `episodes`).
+  void check_solution() {
+    if (evaluator_.counts().evaluations_to_solve || !success_.has_value()) return;
+    if (run_episodes(*task_, algorithm_->champion(), std::span<const Point>(&*success_, 1)).front().solved)
+      evaluator_.record_solution();
   }
 
   // Keeps the header and the rows of generations up to the checkpoint (later rows are redone).
@@ -192,9 +203,8 @@ class SingleRun {
                         {"simulation_steps", c.simulation_steps},
                         {"wall_seconds", wall},
                         {"champion_fitness", algorithm_->champion_fitness()}};
-    if (auto point = task_->success_point()) {
-      const std::vector<Point> one{*point};
-      s["solved"] = run_episodes(*task_, champion, one).front().solved;
+    if (success_) {
+      s["solved"] = run_episodes(*task_, champion, std::span<const Point>(&*success_, 1)).front().solved;
       s["evaluations_to_solve"] =
           c.evaluations_to_solve ? nlohmann::json(*c.evaluations_to_solve) : nlohmann::json(nullptr);
     }
@@ -217,6 +227,7 @@ class SingleRun {
   Evaluator evaluator_;
   std::uint64_t seed_;
   RunContext ctx_;
+  std::optional<Point> success_;
   double wall_before_ = 0.0;
   bool header_written_ = false;
   std::string headline_;

@@ -207,7 +207,7 @@ nlohmann::json AcrobotTask::report(const Policy& champion, const std::filesystem
     solved += outcomes[k].solved ? 1 : 0;
     solved_non_trivial += (outcomes[k].solved && !trivial) ? 1 : 0;
   }
-  r["test_points"] = tests.size();
+  r["test_count"] = tests.size();
   r["test_non_trivial"] = non_trivial;
   r["test_solved"] = solved;
   r["test_solved_non_trivial"] = solved_non_trivial;
@@ -234,7 +234,7 @@ std::string AcrobotTask::headline(const nlohmann::json& r) const {
                         "SBB: 80)",
                         r.at("swing_up_steps").get<int>());
   return swing + fmt::format("\ntest set: {}/{} starts solved, {}/{} non-trivial",
-                             r.at("test_solved").get<int>(), r.at("test_points").get<int>(),
+                             r.at("test_solved").get<int>(), r.at("test_count").get<int>(),
                              r.at("test_solved_non_trivial").get<int>(), r.at("test_non_trivial").get<int>());
 }
 

@@ -59,6 +59,9 @@ class Evaluator {
   void retain(std::span<const std::uint64_t> live_policies, std::span<const IdentifiedPoint> live_points);
 
   const EvaluationCounts& counts() const { return counts_; }
+  // Records that a solving policy exists now (found outside `evaluate`, e.g. the champion checked on the task's
+  // success point): sets evaluations_to_solve to the current count unless it is already set.
+  void record_solution();
   int threads() const { return threads_; }
   const Task& task() const { return task_; }
 

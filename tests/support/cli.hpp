@@ -1,0 +1,46 @@
+#pragma once
+// Test support: run the real `neuroevo` executable and capture its exit code and output.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace neuroevo::test {
+
+struct CliResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+// Runs build/bin/neuroevo with `args` (each quoted for the shell); `input` goes to its stdin; `env` is a list of
+// NAME=value assignments for its environment.
+CliResult run_cli(const std::vector<std::string>& args, const std::string& input = "",
+                  const std::vector<std::string>& env = {});
+
+// A fresh, empty folder under the system temp dir, removed when the object dies.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+  // Writes a file inside the folder and returns its path.
+  std::filesystem::path write(const std::string& name, const std::string& content) const;
+
+ private:
+  std::filesystem::path path_;
+};
+
+std::string slurp(const std::filesystem::path& file);
+nlohmann::json read_json_file(const std::filesystem::path& file);
+// summary.json without the fields that legitimately differ between identical runs (wall time).
+nlohmann::json comparable_summary(const std::filesystem::path& dir);
+// Repository paths.
+std::filesystem::path source_path(const std::string& relative);
+std::filesystem::path plugin_path(const std::string& name);
+
+}  // namespace neuroevo::test

@@ -1,0 +1,101 @@
+// The command-line contract (SPEC §2): list, describe, evaluate, and exit code 2 with a clear message for bad usage.
+#include <gtest/gtest.h>
+
+#include "support/cli.hpp"
+
+using neuroevo::test::run_cli;
+using neuroevo::test::TempDir;
+
+TEST(Cli, ListShowsEveryAlgorithmAndTaskWithASummary) {
+  const auto r = run_cli({"list"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* name : {"random_search", "acrobot_handstand", "acrobot_swingup", "acrobot_generalization"})
+    EXPECT_NE(r.out.find(name), std::string::npos) << name;
+  EXPECT_NE(r.out.find("algorithm  random_search"), std::string::npos);
+  EXPECT_NE(r.out.find("task       acrobot_swingup"), std::string::npos);
+}
+
+TEST(Cli, DescribeListsKeyTypeDefaultRangeAndDoc) {
+  const auto r = run_cli({"describe", "acrobot_generalization"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("key"), std::string::npos);
+  // p_pf defaults to 0 for the generalization variant (SPEC §3)
+  EXPECT_NE(r.out.find("p_pf                 double  0            [0, 1]"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("velocity_rule        choice  any          any|all"), std::string::npos) << r.out;
+  const auto e = run_cli({"describe", "experiment"});
+  EXPECT_EQ(e.exit_code, 0);
+  EXPECT_NE(e.out.find("threads"), std::string::npos);
+}
+
+TEST(Cli, BadUsageExitsWithTwoAndAMessage) {
+  auto r = run_cli({"describe", "nope"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("'nope' is neither a registered algorithm nor a task"), std::string::npos) << r.err;
+  r = run_cli({"frobnicate"});
+  EXPECT_EQ(r.exit_code, 2);
+  r = run_cli({});
+  EXPECT_EQ(r.exit_code, 2);
+  r = run_cli({"run"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("give a CONFIG.yaml"), std::string::npos) << r.err;
+  r = run_cli({"run", "/nonexistent.yaml"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("/nonexistent.yaml: no such config file"), std::string::npos) << r.err;
+  r = run_cli({"run", "x.yaml", "--threads", "-3"});
+  EXPECT_EQ(r.exit_code, 2);
+  r = run_cli({"simulate", "--task", "acrobot_swingup", "--set", "lc=big", "--start", "4.7", "--actions", "-"}, "0\n");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--set lc=big: task 'acrobot_swingup' key 'lc': expected a number, got 'big'"),
+            std::string::npos)
+      << r.err;
+  r = run_cli({"simulate", "--task", "acrobat", "--start", "4.7", "--actions", "-"}, "0\n");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unknown task 'acrobat' (registered tasks: "), std::string::npos) << r.err;
+  r = run_cli({"--help"});
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.out.find("simulate"), std::string::npos);
+}
+
+TEST(Cli, EvaluateRunsASavedPolicyOnTheTestSet) {
+  TempDir dir;
+  // An idle linear policy (always torque 0): it solves exactly the starts where doing nothing suffices.
+  const auto file = dir.write("idle.json",
+                              R"({"kind":"linear","weights":[[0,0,0,0,0],[0,0,0,0,1],[0,0,0,0,0]]})");
+  const auto r = run_cli({"evaluate", file.string(), "--task", "acrobot_generalization"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.at("test_points").size(), 200u);
+  EXPECT_EQ(j.at("test_points")[0].at("start"), nlohmann::json::array({0.0}));
+  EXPECT_EQ(j.at("test_points")[50].at("solved"), true);  // θ1 = π/2 exactly
+  EXPECT_EQ(j.at("test_points")[50].at("steps"), 1);
+  EXPECT_EQ(j.at("test_points")[150].at("solved"), false);  // hanging
+  EXPECT_EQ(j.at("test_points")[150].at("steps"), 200);
+  EXPECT_EQ(j.at("swing_up_steps"), nullptr);
+  EXPECT_EQ(j.at("test_solved_non_trivial"), 0);
+  EXPECT_EQ(j.at("solved"), j.at("test_solved"));
+  EXPECT_GE(j.at("solved").get<int>(), 1);
+  EXPECT_LE(j.at("solved").get<int>(), 19);
+}
+
+TEST(Cli, EvaluateRejectsBadPolicyFiles) {
+  TempDir dir;
+  auto r = run_cli({"evaluate", (dir / "missing.json").string(), "--task", "acrobot_swingup"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("missing.json: cannot open file"), std::string::npos) << r.err;
+  const auto corrupt = dir.write("corrupt.json", "{\"kind\": \"linear\", ");
+  r = run_cli({"evaluate", corrupt.string(), "--task", "acrobot_swingup"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("corrupt.json: corrupt champion policy"), std::string::npos) << r.err;
+  const auto kind = dir.write("kind.json", R"({"kind":"quantum"})");
+  r = run_cli({"evaluate", kind.string(), "--task", "acrobot_swingup"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unknown policy kind 'quantum'"), std::string::npos) << r.err;
+  const auto shape = dir.write("shape.json", R"({"kind":"linear","weights":[[0,0],[0,1]]})");
+  r = run_cli({"evaluate", shape.string(), "--task", "acrobot_swingup"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("the policy takes 1 observations and has 2 actions"), std::string::npos) << r.err;
+  const auto malformed = dir.write("malformed.json", R"({"kind":"linear","weights":"lots"})");
+  r = run_cli({"evaluate", malformed.string(), "--task", "acrobot_swingup"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("policy of kind 'linear' is malformed"), std::string::npos) << r.err;
+}

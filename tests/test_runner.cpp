@@ -1,0 +1,238 @@
+// The experiment runner end to end through `neuroevo run`: output files, determinism across threads, resume after a
+// stop (including a real Ctrl-C), and bad input that leaves nothing half-written.
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include "support/cli.hpp"
+
+using neuroevo::test::comparable_summary;
+using neuroevo::test::read_json_file;
+using neuroevo::test::run_cli;
+using neuroevo::test::slurp;
+using neuroevo::test::TempDir;
+
+namespace {
+
+const char* kConfig = R"(experiment:
+  name: runner_test
+  seed: 4
+  checkpoint_every: 5
+task:
+  name: acrobot_swingup
+  max_steps: 120
+algorithm:
+  name: random_search
+  generations: 12
+  samples: 6
+  points: 10
+)";
+
+// generations.csv without the wall-time column.
+std::string log_without_wall(const std::filesystem::path& dir) {
+  std::istringstream in(slurp(dir / "generations.csv"));
+  std::string line, out;
+  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
+int rows(const std::filesystem::path& csv) {
+  const auto text = slurp(csv);
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n')) - 1;
+}
+
+}  // namespace
+
+TEST(Runner, WritesEveryOutputFile) {
+  TempDir dir;
+  const auto cfg = dir.write("c.yaml", kConfig);
+  const auto out = dir / "out";
+  const auto r = run_cli({"run", cfg.string(), "--out", out.string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f : {"config.yaml", "generations.csv", "champion.json", "summary.json", "checkpoint.json",
+                        "champion_trajectory.csv", "champion_test.csv"})
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  const auto s = read_json_file(out / "summary.json");
+  EXPECT_EQ(s.at("algorithm"), "random_search");
+  EXPECT_EQ(s.at("task"), "acrobot_swingup");
+  EXPECT_EQ(s.at("seed"), 4);
+  EXPECT_EQ(s.at("generations"), 12);
+  EXPECT_EQ(s.at("levels"), 1);
+  EXPECT_EQ(s.at("evaluations"), 12 * 6 * 10);
+  EXPECT_LE(s.at("episodes").get<int>(), 12 * 6 * 10);
+  EXPECT_LE(s.at("simulation_steps").get<int>(), s.at("episodes").get<int>() * 120);
+  EXPECT_GT(s.at("simulation_steps").get<int>(), 0);
+  for (const char* k : {"wall_seconds", "champion_fitness", "solved", "evaluations_to_solve", "swing_up_steps",
+                        "test_solved", "test_solved_non_trivial"})
+    EXPECT_TRUE(s.contains(k)) << k;
+  EXPECT_EQ(rows(out / "generations.csv"), 12);
+  EXPECT_EQ(rows(out / "champion_test.csv"), 200);
+  // The trajectory is the champion's swing-up episode: as many rows as its decisions.
+  const auto e = run_cli({"evaluate", (out / "champion.json").string(), "--task", "acrobot_swingup", "--set",
+                          "max_steps=120"});
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  const auto j = nlohmann::json::parse(e.out);
+  EXPECT_EQ(j.at("test_solved"), s.at("test_solved"));
+  EXPECT_EQ(j.at("swing_up_fitness"), s.at("swing_up_fitness"));
+  EXPECT_NE(r.out.find("results in " + out.string()), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("swing-up: the champion"), std::string::npos) << r.out;
+  // The resolved config is a complete, loadable experiment.
+  const auto again = run_cli({"run", (out / "config.yaml").string(), "--out", (dir / "again").string(), "--quiet"});
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(comparable_summary(out), comparable_summary(dir / "again"));
+}
+
+TEST(Runner, IdenticalResultsAtOneAndTwoThreads) {
+  TempDir dir;
+  const auto cfg = dir.write("c.yaml", kConfig);
+  ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "t1").string(), "--threads", "1", "--quiet"}).exit_code, 0);
+  ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "t2").string(), "--threads", "2", "--quiet",
+                     "--set", "experiment.batch_width=3"})
+                .exit_code,
+            0);
+  EXPECT_EQ(comparable_summary(dir / "t1"), comparable_summary(dir / "t2"));
+  EXPECT_EQ(slurp(dir / "t1" / "champion.json"), slurp(dir / "t2" / "champion.json"));
+  EXPECT_EQ(log_without_wall(dir / "t1"), log_without_wall(dir / "t2"));
+  // A different seed gives a different run.
+  ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "s5").string(), "--seed", "5", "--quiet"}).exit_code, 0);
+  EXPECT_NE(slurp(dir / "t1" / "champion.json"), slurp(dir / "s5" / "champion.json"));
+}
+
+TEST(Runner, ResumeAfterAStopEndsWithTheSameResult) {
+  TempDir dir;
+  const auto cfg = dir.write("c.yaml", kConfig);
+  ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "full").string(), "--quiet"}).exit_code, 0);
+  const auto part = dir / "part";
+  const auto stop = run_cli({"run", cfg.string(), "--out", part.string(), "--stop-after", "7", "--quiet"});
+  EXPECT_EQ(stop.exit_code, 130);
+  EXPECT_NE(stop.err.find("neuroevo run --resume " + part.string()), std::string::npos) << stop.err;
+  EXPECT_FALSE(std::filesystem::exists(part / "summary.json"));
+  EXPECT_EQ(read_json_file(part / "checkpoint.json").at("generation"), 7);
+  EXPECT_EQ(rows(part / "generations.csv"), 7);
+  const auto resume = run_cli({"run", "--resume", part.string(), "--threads", "1", "--quiet"});
+  ASSERT_EQ(resume.exit_code, 0) << resume.err;
+  EXPECT_EQ(comparable_summary(dir / "full"), comparable_summary(part));
+  EXPECT_EQ(slurp(dir / "full" / "champion.json"), slurp(part / "champion.json"));
+  EXPECT_EQ(log_without_wall(dir / "full"), log_without_wall(part));
+  // Resuming a finished run changes nothing.
+  const auto before = slurp(part / "summary.json");
+  ASSERT_EQ(run_cli({"run", "--resume", part.string(), "--quiet"}).exit_code, 0);
+  EXPECT_EQ(slurp(part / "summary.json"), before);
+}
+
+TEST(Runner, CtrlCCheckpointsAndTheResumedRunMatches) {
+  TempDir dir;
+  // About 4 s of work, interrupted after 1 s by a real SIGINT.
+  const std::string config = std::string(kConfig) + "  # long enough to interrupt\n";
+  const auto cfg = dir.write("c.yaml", config);
+  const std::vector<std::string> sets{"--set", "algorithm.generations=400", "--set", "algorithm.samples=10",
+                                      "--quiet"};
+  std::vector<std::string> full_args{"run", cfg.string(), "--out", (dir / "full").string()};
+  full_args.insert(full_args.end(), sets.begin(), sets.end());
+  ASSERT_EQ(run_cli(full_args).exit_code, 0);
+
+  const auto part = dir / "part";
+  std::string cmd = std::string("timeout --preserve-status -s INT 1 '") + NEUROEVO_BIN + "' run '" + cfg.string() +
+                    "' --out '" + part.string() + "'";
+  for (const auto& s : sets) cmd += " '" + s + "'";
+  cmd += " > /dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_FALSE(std::filesystem::exists(part / "summary.json"));
+  const int stopped_at = read_json_file(part / "checkpoint.json").at("generation").get<int>();
+  EXPECT_GT(stopped_at, 0);
+  EXPECT_LT(stopped_at, 400);
+  EXPECT_EQ(rows(part / "generations.csv"), stopped_at);
+  ASSERT_EQ(run_cli({"run", "--resume", part.string(), "--quiet"}).exit_code, 0);
+  EXPECT_EQ(comparable_summary(dir / "full"), comparable_summary(part));
+}
+
+TEST(Runner, BadInputLeavesNothingHalfWritten) {
+  TempDir dir;
+  const auto out = dir / "out";
+  // A wrong key: exit 2, message names file, line and key, and no output folder appears.
+  const auto bad = dir.write("bad.yaml", "task:\n  name: acrobot_swingup\nalgorithm:\n  name: random_search\n"
+                                         "  generation: 3\n");
+  auto r = run_cli({"run", bad.string(), "--out", out.string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(bad.string() + ":5: algorithm 'random_search' key 'generation': unknown key"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  // A wrong type from --set.
+  const auto cfg = dir.write("c.yaml", kConfig);
+  r = run_cli({"run", cfg.string(), "--out", out.string(), "--set", "algorithm.samples=many"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--set algorithm.samples=many: algorithm 'random_search' key 'samples': expected an integer"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+  // An out-of-range value.
+  r = run_cli({"run", cfg.string(), "--out", out.string(), "--set", "task.p_pf=1.5"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("value 1.5 is out of range [0, 1]"), std::string::npos) << r.err;
+  // A parameter combination the task rejects.
+  r = run_cli({"run", cfg.string(), "--out", out.string(), "--set", "task.lc=2"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("lc (2) must not exceed the link length l1 (1)"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+
+  // An output folder that already holds a run is never overwritten.
+  ASSERT_EQ(run_cli({"run", cfg.string(), "--out", out.string(), "--quiet"}).exit_code, 0);
+  const auto summary = slurp(out / "summary.json");
+  r = run_cli({"run", cfg.string(), "--out", out.string(), "--seed", "9"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("already holds files"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(out / "summary.json"), summary);
+}
+
+TEST(Runner, CorruptOrForeignCheckpointsAreRefused) {
+  TempDir dir;
+  const auto cfg = dir.write("c.yaml", kConfig);
+  const auto part = dir / "part";
+  ASSERT_EQ(run_cli({"run", cfg.string(), "--out", part.string(), "--stop-after", "5", "--quiet"}).exit_code, 130);
+  const auto good = slurp(part / "checkpoint.json");
+
+  dir.write("part/checkpoint.json", good.substr(0, good.size() / 2));
+  auto r = run_cli({"run", "--resume", part.string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("checkpoint.json: corrupt checkpoint"), std::string::npos) << r.err;
+
+  auto j = nlohmann::json::parse(good);
+  j["algorithm"].erase("points");
+  dir.write("part/checkpoint.json", j.dump());
+  r = run_cli({"run", "--resume", part.string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("corrupt checkpoint"), std::string::npos) << r.err;
+
+  // A checkpoint written by another config.
+  dir.write("part/checkpoint.json", good);
+  auto config = slurp(part / "config.yaml");
+  config.replace(config.find("samples: 6"), 10, "samples: 7");
+  dir.write("part/config.yaml", config);
+  r = run_cli({"run", "--resume", part.string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("written by a different config"), std::string::npos) << r.err;
+
+  r = run_cli({"run", "--resume", (dir / "nowhere").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("not a run folder"), std::string::npos) << r.err;
+  r = run_cli({"run", cfg.string(), "--resume", part.string()});
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST(Runner, SeveralRunsUseConsecutiveSeeds) {
+  TempDir dir;
+  const auto cfg = dir.write("c.yaml", kConfig);
+  const auto out = dir / "multi";
+  const auto r = run_cli({"run", cfg.string(), "--out", out.string(), "--set", "experiment.runs=2", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto runs = read_json_file(out / "runs.json").at("runs");
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(runs[0].at("seed"), 4);
+  EXPECT_EQ(runs[1].at("seed"), 5);
+  // run-001 is exactly the single run with seed 5.
+  ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "s5").string(), "--seed", "5", "--quiet"}).exit_code, 0);
+  EXPECT_EQ(comparable_summary(out / "run-001"), comparable_summary(dir / "s5"));
+}
