@@ -1,1 +1,3 @@
+add_subdirectory(linear_gp)
 add_subdirectory(random_search)
+add_subdirectory(sbb)

@@ -111,8 +111,8 @@ int describe_command(const std::string& name, std::ostream& out) {
     print_schema(it->second.schema, out);
     return 0;
   }
-  throw UsageError(fmt::format("describe: '{}' is neither a registered algorithm nor a task (see `neuroevo list`)",
-                               name));
+  throw UsageError(
+      fmt::format("describe: '{}' is neither a registered algorithm nor a task (see `neuroevo list`)", name));
 }
 
 int simulate_command(const std::string& task_name, const std::vector<std::string>& sets, const std::string& start,
@@ -155,8 +155,8 @@ int evaluate_command(const std::filesystem::path& champion_file, const std::stri
                      {"fitness", outcomes[k].fitness}});
     solved += outcomes[k].solved ? 1 : 0;
   }
-  nlohmann::json result = {{"policy", champion_file.string()}, {"task", task_name}, {"solved", solved},
-                           {"test_points", tests}};
+  nlohmann::json result = {
+      {"policy", champion_file.string()}, {"task", task_name}, {"solved", solved}, {"test_points", tests}};
   const nlohmann::json report = task->report(*policy, nullptr);
   for (const auto& [k, v] : report.items()) result[k] = v;
   out << result.dump(2) << '\n';

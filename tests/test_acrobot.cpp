@@ -259,8 +259,13 @@ TEST(AcrobotPoints, OffspringAreTheStartOrAParentOffsetByFiveHundredths) {
     bool matched = false;
     for (const auto& p : parents) {
       const double d = wrap_pi(x - p.values[0]);
-      if (std::abs(d - 0.05) < 1e-12) { ++plus; matched = true; }
-      else if (std::abs(d + 0.05) < 1e-12) { ++minus; matched = true; }
+      if (std::abs(d - 0.05) < 1e-12) {
+        ++plus;
+        matched = true;
+      } else if (std::abs(d + 0.05) < 1e-12) {
+        ++minus;
+        matched = true;
+      }
     }
     ASSERT_TRUE(matched) << x;
     ASSERT_GE(x, 0.0);  // 0.02 − 0.05 wraps to 2π − 0.03
@@ -309,9 +314,8 @@ TEST(AcrobotTestSet, TwoHundredEquallySpacedStartsNineteenTrivial) {
 
 TEST(AcrobotSimulate, CsvMatchesTheDynamicsAndStopsAtTheEnd) {
   const std::string actions = "1\n1\n-1\n0\n1\n";
-  const auto r = test::run_cli({"simulate", "--task", "acrobot_swingup", "--start", "4.71238898038469", "--actions",
-                                "-"},
-                               actions);
+  const auto r = test::run_cli(
+      {"simulate", "--task", "acrobot_swingup", "--start", "4.71238898038469", "--actions", "-"}, actions);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::istringstream in(r.out);
   std::string line;
@@ -338,20 +342,18 @@ TEST(AcrobotSimulate, CsvMatchesTheDynamicsAndStopsAtTheEnd) {
   EXPECT_EQ(rows, 5);
 
   // From upright at rest the episode ends after the first decision, however many actions follow.
-  const auto up = test::run_cli({"simulate", "--task", "acrobot_handstand", "--start", "1.5707963267948966",
-                                 "--actions", "-"},
-                                "0\n0\n0\n");
+  const auto up = test::run_cli(
+      {"simulate", "--task", "acrobot_handstand", "--start", "1.5707963267948966", "--actions", "-"}, "0\n0\n0\n");
   ASSERT_EQ(up.exit_code, 0) << up.err;
   EXPECT_EQ(std::count(up.out.begin(), up.out.end(), '\n'), 2);
   EXPECT_NE(up.out.find(",1\n"), std::string::npos);  // in_capture_region = 1
 }
 
 TEST(AcrobotSimulate, BadActionsAndStartsAreUsageErrors) {
-  const auto bad = test::run_cli({"simulate", "--task", "acrobot_swingup", "--start", "4.7", "--actions", "-"},
-                                 "1\n0\n2\n");
+  const auto bad =
+      test::run_cli({"simulate", "--task", "acrobot_swingup", "--start", "4.7", "--actions", "-"}, "1\n0\n2\n");
   EXPECT_EQ(bad.exit_code, 2);
-  EXPECT_NE(bad.err.find("<stdin>:3: '2' is not an action of this task (expected one of -1, 0, 1)"),
-            std::string::npos)
+  EXPECT_NE(bad.err.find("<stdin>:3: '2' is not an action of this task (expected one of -1, 0, 1)"), std::string::npos)
       << bad.err;
   EXPECT_TRUE(bad.out.empty());
   const auto start = test::run_cli({"simulate", "--task", "acrobot_swingup", "--start", "up", "--actions", "-"}, "1\n");

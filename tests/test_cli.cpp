@@ -59,8 +59,7 @@ TEST(Cli, BadUsageExitsWithTwoAndAMessage) {
 TEST(Cli, EvaluateRunsASavedPolicyOnTheTestSet) {
   TempDir dir;
   // An idle linear policy (always torque 0): it solves exactly the starts where doing nothing suffices.
-  const auto file = dir.write("idle.json",
-                              R"({"kind":"linear","weights":[[0,0,0,0,0],[0,0,0,0,1],[0,0,0,0,0]]})");
+  const auto file = dir.write("idle.json", R"({"kind":"linear","weights":[[0,0,0,0,0],[0,0,0,0,1],[0,0,0,0,0]]})");
   const auto r = run_cli({"evaluate", file.string(), "--task", "acrobot_generalization"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);

@@ -19,7 +19,9 @@ Registry& registry_with_plugins() {
   return Registry::global();
 }
 
-std::unique_ptr<Task> make(const TaskEntry& e) { return e.create(e.schema.defaults()); }
+std::unique_ptr<Task> make(const TaskEntry& e) {
+  return e.create(e.schema.defaults());
+}
 
 // Plays pseudo-random actions (a fixed function of lane and time) and records everything observable.
 struct Playthrough {

@@ -50,18 +50,33 @@ TEST(ParamSchema, ConvertsTypes) {
 
 TEST(ParamSchema, ErrorsNameWhereKeyAndExpectation) {
   const auto s = small_schema();
-  EXPECT_EQ(error_of([&] { s.resolve({{"nn", {"1", "cfg.yaml:4"}}}, "task 't'"); }),
+  EXPECT_EQ(error_of([&] {
+              s.resolve({{"nn", {"1", "cfg.yaml:4"}}}, "task 't'");
+            }),
             "cfg.yaml:4: task 't' key 'nn': unknown key (known keys: n, x, flag, mode, label)");
-  EXPECT_EQ(error_of([&] { s.resolve({{"n", {"2.5", "cfg.yaml:5"}}}, "task 't'"); }),
+  EXPECT_EQ(error_of([&] {
+              s.resolve({{"n", {"2.5", "cfg.yaml:5"}}}, "task 't'");
+            }),
             "cfg.yaml:5: task 't' key 'n': expected an integer, got '2.5'");
-  EXPECT_EQ(error_of([&] { s.resolve({{"n", {"11", "cfg.yaml:5"}}}, "task 't'"); }),
+  EXPECT_EQ(error_of([&] {
+              s.resolve({{"n", {"11", "cfg.yaml:5"}}}, "task 't'");
+            }),
             "cfg.yaml:5: task 't' key 'n': value 11 is out of range [1, 10]");
-  EXPECT_EQ(error_of([&] { s.resolve({{"x", {"abc", "--set task.x=abc"}}}, "task 't'"); }),
+  EXPECT_EQ(error_of([&] {
+              s.resolve({{"x", {"abc", "--set task.x=abc"}}}, "task 't'");
+            }),
             "--set task.x=abc: task 't' key 'x': expected a number, got 'abc'");
-  EXPECT_EQ(error_of([&] { s.resolve({{"x", {"-0.1", "w"}}}, "o"); }), "w: o key 'x': value -0.1 is out of range [0, 1]");
-  EXPECT_EQ(error_of([&] { s.resolve({{"flag", {"maybe", "w"}}}, "o"); }),
+  EXPECT_EQ(error_of([&] {
+              s.resolve({{"x", {"-0.1", "w"}}}, "o");
+            }),
+            "w: o key 'x': value -0.1 is out of range [0, 1]");
+  EXPECT_EQ(error_of([&] {
+              s.resolve({{"flag", {"maybe", "w"}}}, "o");
+            }),
             "w: o key 'flag': expected true or false, got 'maybe'");
-  EXPECT_EQ(error_of([&] { s.resolve({{"mode", {"some", "w"}}}, "o"); }),
+  EXPECT_EQ(error_of([&] {
+              s.resolve({{"mode", {"some", "w"}}}, "o");
+            }),
             "w: o key 'mode': expected one of any|all, got 'some'");
   EXPECT_EQ(error_of([&] { s.resolve({{"x", {"nan", "w"}}}, "o"); }), "w: o key 'x': expected a number, got 'nan'");
 }
@@ -71,7 +86,8 @@ TEST(Config, ExtendsMergesAndOverridesWin) {
   dir.write("base.yaml",
             "experiment:\n  name: base\n  seed: 5\ntask:\n  name: acrobot_swingup\n  lc: 1.0\n"
             "algorithm:\n  name: random_search\n  generations: 4\n");
-  const auto child = dir.write("sub/child.yaml", "extends: ../base.yaml\nexperiment:\n  seed: 9\ntask:\n  p_pf: 0.25\n");
+  const auto child =
+      dir.write("sub/child.yaml", "extends: ../base.yaml\nexperiment:\n  seed: 9\ntask:\n  p_pf: 0.25\n");
   auto config = load_experiment_config(child);
   apply_override(config, "algorithm.samples=3");
   const auto r = resolve_experiment(config, Registry::global());
@@ -86,8 +102,9 @@ TEST(Config, ExtendsMergesAndOverridesWin) {
 
 TEST(Config, ResolvedYamlLoadsBackToTheSameExperiment) {
   TempDir dir;
-  const auto file = dir.write("a.yaml", "task:\n  name: acrobot_generalization\n  velocity_rule: all\n"
-                                        "algorithm:\n  name: random_search\n");
+  const auto file = dir.write("a.yaml",
+                              "task:\n  name: acrobot_generalization\n  velocity_rule: all\n"
+                              "algorithm:\n  name: random_search\n");
   const auto r1 = resolve_experiment(load_experiment_config(file), Registry::global());
   const auto again = dir.write("resolved.yaml", to_yaml(r1));
   const auto r2 = resolve_experiment(load_experiment_config(again), Registry::global());
@@ -102,19 +119,22 @@ TEST(Config, BadFilesAreReportedWithFileAndLine) {
   EXPECT_NE(error_of([&] { load_experiment_config(bad_yaml); }).find("bad.yaml:"), std::string::npos);
 
   const auto unknown_section = dir.write("sec.yaml", "task:\n  name: acrobot_swingup\nalgorithmz:\n  name: x\n");
-  EXPECT_EQ(error_of([&] { load_experiment_config(unknown_section); }),
-            unknown_section.string() +
-                ":3: algorithmz: unknown section (expected experiment, task, algorithm or extends)");
+  EXPECT_EQ(
+      error_of([&] { load_experiment_config(unknown_section); }),
+      unknown_section.string() + ":3: algorithmz: unknown section (expected experiment, task, algorithm or extends)");
 
-  const auto unknown_key = dir.write("key.yaml", "task:\n  name: acrobot_swingup\n  lcc: 0.5\n"
-                                                 "algorithm:\n  name: random_search\n");
-  EXPECT_EQ(error_of([&] { resolve_experiment(load_experiment_config(unknown_key), Registry::global()); })
-                .rfind(unknown_key.string() + ":3: task 'acrobot_swingup' key 'lcc': unknown key", 0),
+  const auto unknown_key = dir.write("key.yaml",
+                                     "task:\n  name: acrobot_swingup\n  lcc: 0.5\n"
+                                     "algorithm:\n  name: random_search\n");
+  EXPECT_EQ(error_of([&] {
+              resolve_experiment(load_experiment_config(unknown_key), Registry::global());
+            }).rfind(unknown_key.string() + ":3: task 'acrobot_swingup' key 'lcc': unknown key", 0),
             0u);
 
   const auto unknown_task = dir.write("task.yaml", "task:\n  name: acrobat\nalgorithm:\n  name: random_search\n");
-  EXPECT_EQ(error_of([&] { resolve_experiment(load_experiment_config(unknown_task), Registry::global()); })
-                .rfind(unknown_task.string() + ":2: unknown task 'acrobat'", 0),
+  EXPECT_EQ(error_of([&] {
+              resolve_experiment(load_experiment_config(unknown_task), Registry::global());
+            }).rfind(unknown_task.string() + ":2: unknown task 'acrobat'", 0),
             0u);
 
   const auto cycle_a = dir.write("ca.yaml", "extends: cb.yaml\n");

@@ -58,8 +58,8 @@ TEST(Plugin, AnExperimentRunsWithAPluginTask) {
                              "experiment:\n  name: line\n  seed: 2\ntask:\n  name: line_walk\n  max_steps: 20\n"
                              "algorithm:\n  name: random_search\n  generations: 10\n  samples: 5\n  points: 8\n");
   const auto out = dir / "out";
-  auto r = run_cli({"run", cfg.string(), "--plugin", plugin_path("line_task_plugin").string(), "--out", out.string(),
-                    "--quiet"});
+  auto r = run_cli(
+      {"run", cfg.string(), "--plugin", plugin_path("line_task_plugin").string(), "--out", out.string(), "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto s = read_json_file(out / "summary.json");
   EXPECT_EQ(s.at("task"), "line_walk");
@@ -69,8 +69,9 @@ TEST(Plugin, AnExperimentRunsWithAPluginTask) {
   EXPECT_TRUE(s.at("evaluations_to_solve").is_number());
 
   // The same through the search path, and `list` shows where it came from.
-  r = run_cli({"list"}, "", {"NEUROEVO_PLUGIN_PATH=" + plugin_path("line_task_plugin").parent_path().string() +
-                                 "/nothing-here:" + dir.path().string()});
+  r = run_cli({"list"}, "",
+              {"NEUROEVO_PLUGIN_PATH=" + plugin_path("line_task_plugin").parent_path().string() +
+               "/nothing-here:" + dir.path().string()});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out.find("line_walk"), std::string::npos);  // this dir holds no plug-in
   TempDir only;

@@ -56,9 +56,9 @@ TEST(Rng, UniformNormalAndBernoulliMoments) {
     sn2 += z * z;
     hits += rng.bernoulli(0.3) ? 1 : 0;
   }
-  EXPECT_NEAR(su / n, 0.5, 0.005);                // σ of the mean: 0.29/√n ≈ 0.0006
-  EXPECT_NEAR(sn / n, 0.0, 0.01);                 // σ ≈ 0.0022
-  EXPECT_NEAR(sn2 / n, 1.0, 0.02);                // σ ≈ 0.0032
+  EXPECT_NEAR(su / n, 0.5, 0.005);                         // σ of the mean: 0.29/√n ≈ 0.0006
+  EXPECT_NEAR(sn / n, 0.0, 0.01);                          // σ ≈ 0.0022
+  EXPECT_NEAR(sn2 / n, 1.0, 0.02);                         // σ ≈ 0.0032
   EXPECT_NEAR(static_cast<double>(hits) / n, 0.3, 0.005);  // σ ≈ 0.001
 }
 

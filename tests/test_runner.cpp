@@ -68,8 +68,8 @@ TEST(Runner, WritesEveryOutputFile) {
   EXPECT_EQ(rows(out / "generations.csv"), 12);
   EXPECT_EQ(rows(out / "champion_test.csv"), 200);
   // The trajectory is the champion's swing-up episode: as many rows as its decisions.
-  const auto e = run_cli({"evaluate", (out / "champion.json").string(), "--task", "acrobot_swingup", "--set",
-                          "max_steps=120"});
+  const auto e =
+      run_cli({"evaluate", (out / "champion.json").string(), "--task", "acrobot_swingup", "--set", "max_steps=120"});
   ASSERT_EQ(e.exit_code, 0) << e.err;
   const auto j = nlohmann::json::parse(e.out);
   EXPECT_EQ(j.at("test_solved"), s.at("test_solved"));
@@ -86,8 +86,8 @@ TEST(Runner, IdenticalResultsAtOneAndTwoThreads) {
   TempDir dir;
   const auto cfg = dir.write("c.yaml", kConfig);
   ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "t1").string(), "--threads", "1", "--quiet"}).exit_code, 0);
-  ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "t2").string(), "--threads", "2", "--quiet",
-                     "--set", "experiment.batch_width=3"})
+  ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "t2").string(), "--threads", "2", "--quiet", "--set",
+                     "experiment.batch_width=3"})
                 .exit_code,
             0);
   EXPECT_EQ(comparable_summary(dir / "t1"), comparable_summary(dir / "t2"));
@@ -125,8 +125,7 @@ TEST(Runner, CtrlCCheckpointsAndTheResumedRunMatches) {
   // About 4 s of work, interrupted after 1 s by a real SIGINT.
   const std::string config = std::string(kConfig) + "  # long enough to interrupt\n";
   const auto cfg = dir.write("c.yaml", config);
-  const std::vector<std::string> sets{"--set", "algorithm.generations=400", "--set", "algorithm.samples=10",
-                                      "--quiet"};
+  const std::vector<std::string> sets{"--set", "algorithm.generations=400", "--set", "algorithm.samples=10", "--quiet"};
   std::vector<std::string> full_args{"run", cfg.string(), "--out", (dir / "full").string()};
   full_args.insert(full_args.end(), sets.begin(), sets.end());
   ASSERT_EQ(run_cli(full_args).exit_code, 0);
@@ -152,12 +151,12 @@ TEST(Runner, BadInputLeavesNothingHalfWritten) {
   TempDir dir;
   const auto out = dir / "out";
   // A wrong key: exit 2, message names file, line and key, and no output folder appears.
-  const auto bad = dir.write("bad.yaml", "task:\n  name: acrobot_swingup\nalgorithm:\n  name: random_search\n"
-                                         "  generation: 3\n");
+  const auto bad = dir.write("bad.yaml",
+                             "task:\n  name: acrobot_swingup\nalgorithm:\n  name: random_search\n"
+                             "  generation: 3\n");
   auto r = run_cli({"run", bad.string(), "--out", out.string()});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find(bad.string() + ":5: algorithm 'random_search' key 'generation': unknown key"),
-            std::string::npos)
+  EXPECT_NE(r.err.find(bad.string() + ":5: algorithm 'random_search' key 'generation': unknown key"), std::string::npos)
       << r.err;
   EXPECT_FALSE(std::filesystem::exists(out));
   // A wrong type from --set.

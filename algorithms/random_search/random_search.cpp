@@ -43,8 +43,8 @@ GenerationReport RandomSearch::run_generation(RunContext& ctx, int generation) {
   std::vector<Candidate> candidates;
   sampled.reserve(static_cast<std::size_t>(samples_));
   for (int i = 0; i < samples_; ++i) {
-    Rng rng = Rng::stream(ctx.seed, {tag("random_search/sample"), static_cast<std::uint64_t>(generation),
-                                     static_cast<std::uint64_t>(i)});
+    Rng rng = Rng::stream(
+        ctx.seed, {tag("random_search/sample"), static_cast<std::uint64_t>(generation), static_cast<std::uint64_t>(i)});
     sampled.push_back(LinearPolicy::sample(ctx.task.observation_size(), ctx.task.num_actions(), scale_, rng));
   }
   for (int i = 0; i < samples_; ++i) {

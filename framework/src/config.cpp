@@ -24,7 +24,8 @@ GivenValues* section_of(ExperimentConfig& c, std::string_view name) {
 
 void load_into(const std::filesystem::path& file, ExperimentConfig& config, std::set<std::filesystem::path>& seen) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) throw UsageError(fmt::format("{}: no such config file", file.string()));
+  if (!std::filesystem::is_regular_file(file, ec))
+    throw UsageError(fmt::format("{}: no such config file", file.string()));
   const auto canonical = std::filesystem::canonical(file);
   if (!seen.insert(canonical).second)
     throw UsageError(fmt::format("{}: 'extends' forms a cycle through this file", file.string()));
@@ -52,8 +53,7 @@ void load_into(const std::filesystem::path& file, ExperimentConfig& config, std:
       throw ConfigError(where(file, kv.first.Mark()), name,
                         "unknown section (expected experiment, task, algorithm or extends)");
     if (kv.second.IsNull()) continue;
-    if (!kv.second.IsMap())
-      throw ConfigError(where(file, kv.second.Mark()), name, "expected a map of key: value");
+    if (!kv.second.IsMap()) throw ConfigError(where(file, kv.second.Mark()), name, "expected a map of key: value");
     for (const auto& item : kv.second) {
       const auto key = item.first.as<std::string>();
       if (!item.second.IsScalar())
@@ -71,7 +71,8 @@ ParamSchema make_experiment_schema() {
       .add_int("threads", 0, 0, 1024, "Worker threads for evaluation (0 = all cores). Never changes a result.")
       .add_string("output", "", "Output folder (default results/<name>).")
       .add_int("checkpoint_every", 10, 1, 1000000, "Write a checkpoint every this many generations.")
-      .add_int("progress_every", 10, 1, 1000000, "Without a terminal, print a progress line every this many generations.")
+      .add_int("progress_every", 10, 1, 1000000,
+               "Without a terminal, print a progress line every this many generations.")
       .add_int("batch_width", 64, 1, 4096, "Episodes advanced in lockstep per batch. Never changes a result.");
   return s;
 }
@@ -100,8 +101,7 @@ void apply_override(ExperimentConfig& config, const std::string& assignment) {
   const std::string section = assignment.substr(0, dot);
   const std::string key = assignment.substr(dot + 1, eq - dot - 1);
   GivenValues* values = section_of(config, section);
-  if (values == nullptr)
-    throw ConfigError(where, section, "unknown section (expected experiment, task or algorithm)");
+  if (values == nullptr) throw ConfigError(where, section, "unknown section (expected experiment, task or algorithm)");
   (*values)[key] = GivenValue{assignment.substr(eq + 1), where};
 }
 

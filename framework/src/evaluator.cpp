@@ -111,7 +111,9 @@ void Evaluator::retain(std::span<const std::uint64_t> live_policies, std::span<c
 
 namespace {
 
-nlohmann::json outcome_to_json(const Outcome& o) { return nlohmann::json::array({o.fitness, o.solved, o.steps}); }
+nlohmann::json outcome_to_json(const Outcome& o) {
+  return nlohmann::json::array({o.fitness, o.solved, o.steps});
+}
 Outcome outcome_from_json(const nlohmann::json& j) {
   return {j.at(0).get<double>(), j.at(1).get<bool>(), j.at(2).get<int>()};
 }
@@ -149,7 +151,8 @@ void Evaluator::load(const nlohmann::json& j) {
   cache_.clear();
   for (const auto& p : j.at("cache")) {
     auto& cache = cache_[p.at("id").get<std::uint64_t>()];
-    for (const auto& e : p.at("by_point_id")) cache.by_point_id.emplace(e.at(0).get<std::uint64_t>(), outcome_from_json(e.at(1)));
+    for (const auto& e : p.at("by_point_id"))
+      cache.by_point_id.emplace(e.at(0).get<std::uint64_t>(), outcome_from_json(e.at(1)));
     for (const auto& e : p.at("by_value"))
       cache.by_value.emplace(Point{e.at(0).get<std::vector<double>>()}, outcome_from_json(e.at(1)));
   }

@@ -13,11 +13,16 @@ namespace neuroevo {
 
 std::string_view to_string(ParamType t) {
   switch (t) {
-    case ParamType::Bool: return "bool";
-    case ParamType::Int: return "int";
-    case ParamType::Double: return "double";
-    case ParamType::String: return "string";
-    case ParamType::Choice: return "choice";
+    case ParamType::Bool:
+      return "bool";
+    case ParamType::Int:
+      return "int";
+    case ParamType::Double:
+      return "double";
+    case ParamType::String:
+      return "string";
+    case ParamType::Choice:
+      return "choice";
   }
   return "?";
 }
@@ -26,9 +31,12 @@ std::string format_value(const ParamValue& v) {
   return std::visit(
       [](const auto& x) -> std::string {
         using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, bool>) return x ? "true" : "false";
-        else if constexpr (std::is_same_v<T, std::string>) return x;
-        else return fmt::format("{}", x);  // shortest text that reads back to the same double
+        if constexpr (std::is_same_v<T, bool>)
+          return x ? "true" : "false";
+        else if constexpr (std::is_same_v<T, std::string>)
+          return x;
+        else
+          return fmt::format("{}", x);  // shortest text that reads back to the same double
       },
       v);
 }
@@ -113,8 +121,7 @@ ParamValue convert(const ParamSpec& spec, const GivenValue& given, std::string_v
   };
   auto check_range = [&](double x) {
     if ((spec.min && x < *spec.min) || (spec.max && x > *spec.max))
-      throw ConfigError(given.where, key,
-                        fmt::format("value {} is out of range {}", given.text, spec.range_text()));
+      throw ConfigError(given.where, key, fmt::format("value {} is out of range {}", given.text, spec.range_text()));
   };
   switch (spec.type) {
     case ParamType::Bool: {
@@ -138,7 +145,8 @@ ParamValue convert(const ParamSpec& spec, const GivenValue& given, std::string_v
       check_range(d);
       return d;
     }
-    case ParamType::String: return given.text;
+    case ParamType::String:
+      return given.text;
     case ParamType::Choice: {
       for (const auto& c : spec.choices)
         if (c == given.text) return c;
@@ -179,10 +187,18 @@ const ParamValue& Params::at(std::string_view key) const {
   return it->second;
 }
 
-bool Params::get_bool(std::string_view key) const { return std::get<bool>(at(key)); }
-std::int64_t Params::get_int(std::string_view key) const { return std::get<std::int64_t>(at(key)); }
-double Params::get_double(std::string_view key) const { return std::get<double>(at(key)); }
-const std::string& Params::get_string(std::string_view key) const { return std::get<std::string>(at(key)); }
+bool Params::get_bool(std::string_view key) const {
+  return std::get<bool>(at(key));
+}
+std::int64_t Params::get_int(std::string_view key) const {
+  return std::get<std::int64_t>(at(key));
+}
+double Params::get_double(std::string_view key) const {
+  return std::get<double>(at(key));
+}
+const std::string& Params::get_string(std::string_view key) const {
+  return std::get<std::string>(at(key));
+}
 
 nlohmann::json Params::to_json() const {
   nlohmann::json j = nlohmann::json::object();
@@ -193,5 +209,7 @@ nlohmann::json Params::to_json() const {
 }  // namespace neuroevo
 
 namespace neuroevo {
-Params ParamSchema::defaults() const { return resolve({}, "defaults"); }
+Params ParamSchema::defaults() const {
+  return resolve({}, "defaults");
+}
 }  // namespace neuroevo

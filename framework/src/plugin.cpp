@@ -35,9 +35,10 @@ void load_plugin(const std::filesystem::path& file, Registry& registry) {
   }
   if (const auto version = abi(); version != NEUROEVO_PLUGIN_ABI_VERSION) {
     dlclose(handle);
-    throw UsageError(fmt::format("plug-in {}: built for plug-in ABI {}, this neuroevo has ABI {}; rebuild it against "
-                                 "this SDK",
-                                 file.string(), version, NEUROEVO_PLUGIN_ABI_VERSION));
+    throw UsageError(
+        fmt::format("plug-in {}: built for plug-in ABI {}, this neuroevo has ABI {}; rebuild it against "
+                    "this SDK",
+                    file.string(), version, NEUROEVO_PLUGIN_ABI_VERSION));
   }
   const std::string previous = registry.origin();
   registry.set_origin(canonical.string());

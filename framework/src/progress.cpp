@@ -32,9 +32,8 @@ void Progress::update(int done, double best, double evaluations_per_second) {
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const int since = done - first_;
   const double eta = since > 0 ? elapsed / since * (planned_ - done) : 0.0;
-  const std::string line =
-      fmt::format("generation {}/{}  best {:.4f}  {:.0f} evaluations/s  elapsed {}  ETA {}", done, planned_, best,
-                  evaluations_per_second, clock_text(elapsed), clock_text(eta));
+  const std::string line = fmt::format("generation {}/{}  best {:.4f}  {:.0f} evaluations/s  elapsed {}  ETA {}", done,
+                                       planned_, best, evaluations_per_second, clock_text(elapsed), clock_text(eta));
   if (tty_) {
     fmt::print(stderr, "\r\033[K{}", line);
     dirty_ = true;

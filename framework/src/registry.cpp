@@ -18,8 +18,8 @@ std::string known_names(const Map& m) {
 template <typename Map, typename Entry>
 void add_entry(Map& m, const std::string& what, std::string name, Entry entry, const std::string& origin) {
   if (auto it = m.find(name); it != m.end())
-    throw UsageError(fmt::format("{} '{}' from {} is already registered (by {})", what, name, origin,
-                                 it->second.origin));
+    throw UsageError(
+        fmt::format("{} '{}' from {} is already registered (by {})", what, name, origin, it->second.origin));
   entry.origin = origin;
   m.emplace(std::move(name), std::move(entry));
 }
@@ -56,8 +56,7 @@ const TaskEntry& Registry::task(std::string_view name) const {
 const AlgorithmEntry& Registry::algorithm(std::string_view name) const {
   auto it = algorithms_.find(name);
   if (it == algorithms_.end())
-    throw UsageError(
-        fmt::format("unknown algorithm '{}' (registered algorithms: {})", name, known_names(algorithms_)));
+    throw UsageError(fmt::format("unknown algorithm '{}' (registered algorithms: {})", name, known_names(algorithms_)));
   return it->second;
 }
 

@@ -48,7 +48,8 @@ ExperimentConfig single_run_config(ExperimentConfig config, std::uint64_t seed) 
 // output folder or display settings).
 std::string run_identity(const ResolvedExperiment& r) {
   nlohmann::json experiment = r.experiment.to_json();
-  for (const char* key : {"threads", "batch_width", "output", "progress_every", "checkpoint_every"}) experiment.erase(key);
+  for (const char* key : {"threads", "batch_width", "output", "progress_every", "checkpoint_every"})
+    experiment.erase(key);
   return nlohmann::json{{"experiment", experiment},
                         {"task", r.task_name},
                         {"task_params", r.task.to_json()},
@@ -108,7 +109,8 @@ class SingleRun {
       }
     }
     progress.finish();
-    const double wall = wall_before_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const double wall =
+        wall_before_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (stopped) return false;
     checkpoint(identity, generation, wall);
     summary = finish(generation, wall);
@@ -181,9 +183,9 @@ class SingleRun {
   }
 
   void checkpoint(const std::string& identity, int generation, double wall) {
-    nlohmann::json cp = {{"format", kCheckpointFormat}, {"version", kCheckpointVersion},
-                         {"identity", identity},        {"generation", generation},
-                         {"wall_seconds", wall},         {"algorithm", algorithm_->save_state()},
+    nlohmann::json cp = {{"format", kCheckpointFormat},   {"version", kCheckpointVersion},
+                         {"identity", identity},          {"generation", generation},
+                         {"wall_seconds", wall},          {"algorithm", algorithm_->save_state()},
                          {"evaluator", evaluator_.save()}};
     write_file_atomic(dir_ / "checkpoint.json", cp.dump() + "\n");
   }
@@ -249,8 +251,9 @@ RunOutcome run_experiment(const RunOptions& options) {
   const bool resuming = options.resume.has_value();
   if (resuming) {
     if (!options.config.empty() || !options.sets.empty() || options.seed || options.out)
-      throw UsageError("--resume continues a run with the config it was started with: give no CONFIG, --set, --seed "
-                       "or --out (--threads is allowed: it never changes a result)");
+      throw UsageError(
+          "--resume continues a run with the config it was started with: give no CONFIG, --set, --seed "
+          "or --out (--threads is allowed: it never changes a result)");
     const auto cfg = *options.resume / "config.yaml";
     if (!std::filesystem::exists(cfg))
       throw UsageError(fmt::format("{}: not a run folder (there is no config.yaml)", options.resume->string()));
@@ -274,9 +277,10 @@ RunOutcome run_experiment(const RunOptions& options) {
     auto algorithm = Registry::global().algorithm(resolved.algorithm_name).create(resolved.algorithm);
   }
   if (!resuming && folder_has_files(out))
-    throw UsageError(fmt::format("output folder {} already holds files: choose another with --out, or continue that "
-                                 "run with --resume {}",
-                                 out.string(), out.string()));
+    throw UsageError(
+        fmt::format("output folder {} already holds files: choose another with --out, or continue that "
+                    "run with --resume {}",
+                    out.string(), out.string()));
 
   const int runs = resolved.experiment.get_int32("runs");
   const auto base_seed = static_cast<std::uint64_t>(resolved.experiment.get_int("seed"));

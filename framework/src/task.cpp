@@ -43,7 +43,9 @@ nlohmann::json Task::report(const Policy& /*champion*/, const std::filesystem::p
   return nlohmann::json::object();
 }
 
-std::string Task::headline(const nlohmann::json& /*report*/) const { return {}; }
+std::string Task::headline(const nlohmann::json& /*report*/) const {
+  return {};
+}
 
 std::vector<Outcome> run_episodes(const Task& task, const Policy& policy, std::span<const Point> points,
                                   int batch_width) {

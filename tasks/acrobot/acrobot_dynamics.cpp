@@ -14,8 +14,8 @@ State derivatives(const Physics& p, const State& s, double tau) {
   const double phi2 = p.m2 * p.lc2 * p.g * std::cos(th1 + th2);
   const double phi1 = -p.m2 * p.l1 * p.lc2 * w2 * w2 * s2 - 2.0 * p.m2 * p.l1 * p.lc2 * w2 * w1 * s2 +
                       (p.m1 * p.lc1 + p.m2 * p.l1) * p.g * std::cos(th1) + phi2;
-  const double a2 = (tau + d2 / d1 * phi1 - p.m2 * p.l1 * p.lc2 * w1 * w1 * s2 - phi2) /
-                    (p.m2 * p.lc2 * p.lc2 + p.i2 - d2 * d2 / d1);
+  const double a2 =
+      (tau + d2 / d1 * phi1 - p.m2 * p.l1 * p.lc2 * w1 * w1 * s2 - phi2) / (p.m2 * p.lc2 * p.lc2 + p.i2 - d2 * d2 / d1);
   const double a1 = -(d2 * a2 + phi1) / d1;
   return {w1, w2, a1, a2};
 }
@@ -49,7 +49,8 @@ State decide(const Physics& p, const State& s, double tau) {
 double energy(const Physics& p, const State& s) {
   const double th1 = s[0], th2 = s[1], w1 = s[2], w2 = s[3];
   const double c2 = std::cos(th2);
-  const double d11 = p.m1 * p.lc1 * p.lc1 + p.m2 * (p.l1 * p.l1 + p.lc2 * p.lc2 + 2.0 * p.l1 * p.lc2 * c2) + p.i1 + p.i2;
+  const double d11 =
+      p.m1 * p.lc1 * p.lc1 + p.m2 * (p.l1 * p.l1 + p.lc2 * p.lc2 + 2.0 * p.l1 * p.lc2 * c2) + p.i1 + p.i2;
   const double d12 = p.m2 * (p.lc2 * p.lc2 + p.l1 * p.lc2 * c2) + p.i2;
   const double d22 = p.m2 * p.lc2 * p.lc2 + p.i2;
   const double kinetic = 0.5 * (d11 * w1 * w1 + 2.0 * d12 * w1 * w2 + d22 * w2 * w2);
@@ -72,6 +73,8 @@ double wrap_pi(double a) {
   return r;
 }
 
-double angular_distance(double a, double b) { return std::abs(wrap_pi(a - b)); }
+double angular_distance(double a, double b) {
+  return std::abs(wrap_pi(a - b));
+}
 
 }  // namespace neuroevo::acrobot

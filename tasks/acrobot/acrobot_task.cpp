@@ -78,8 +78,9 @@ class AcrobotBatch final : public EpisodeBatch {
   void info(int lane, std::span<double> out) const override {
     const auto u = static_cast<std::size_t>(lane);
     const auto& t = last_[u];
-    const std::array<double, 10> v{obs_(lane, 0), obs_(lane, 1), obs_(lane, 2), obs_(lane, 3), torque_[u],
-                                   t.fp,          t.fv,          t.fd,          best_[u],      t.in_capture ? 1.0 : 0.0};
+    const std::array<double, 10> v{
+        obs_(lane, 0), obs_(lane, 1), obs_(lane, 2), obs_(lane, 3), torque_[u],
+        t.fp,          t.fv,          t.fd,          best_[u],      t.in_capture ? 1.0 : 0.0};
     std::copy_n(v.begin(), std::min(out.size(), v.size()), out.begin());
   }
 
@@ -121,7 +122,8 @@ Settings Settings::from(const Params& p) {
   s.start_theta1 = p.get_double("start_theta1");
   s.test_points = p.get_int32("test_points");
   if (s.physics.lc1 > s.physics.l1)
-    throw UsageError(fmt::format("acrobot: lc ({}) must not exceed the link length l1 ({})", s.physics.lc1, s.physics.l1));
+    throw UsageError(
+        fmt::format("acrobot: lc ({}) must not exceed the link length l1 ({})", s.physics.lc1, s.physics.l1));
   return s;
 }
 
@@ -155,7 +157,9 @@ ParamSchema schema(Variant v) {
   return s;
 }
 
-std::vector<std::string> AcrobotTask::observation_names() const { return {"theta1", "theta2", "dtheta1", "dtheta2"}; }
+std::vector<std::string> AcrobotTask::observation_names() const {
+  return {"theta1", "theta2", "dtheta1", "dtheta2"};
+}
 
 std::unique_ptr<EpisodeBatch> AcrobotTask::start(std::span<const Point> points) const {
   return std::make_unique<AcrobotBatch>(s_, points);
@@ -227,28 +231,34 @@ nlohmann::json AcrobotTask::report(const Policy& champion, const std::filesystem
 std::string AcrobotTask::headline(const nlohmann::json& r) const {
   std::string swing =
       r.at("swing_up_steps").is_null()
-          ? fmt::format("swing-up: the champion does not reach the capture region from θ1 = {:.4f} within {} decisions "
-                        "(G = {:.4f})",
-                        s_.start_theta1, s_.max_steps, r.at("swing_up_fitness").get<double>())
-          : fmt::format("swing-up: the champion reaches the capture region in {} decisions (Boone's A*: 82; paper's "
-                        "SBB: 80)",
-                        r.at("swing_up_steps").get<int>());
-  return swing + fmt::format("\ntest set: {}/{} starts solved, {}/{} non-trivial",
-                             r.at("test_solved").get<int>(), r.at("test_count").get<int>(),
-                             r.at("test_solved_non_trivial").get<int>(), r.at("test_non_trivial").get<int>());
+          ? fmt::format(
+                "swing-up: the champion does not reach the capture region from θ1 = {:.4f} within {} decisions "
+                "(G = {:.4f})",
+                s_.start_theta1, s_.max_steps, r.at("swing_up_fitness").get<double>())
+          : fmt::format(
+                "swing-up: the champion reaches the capture region in {} decisions (Boone's A*: 82; paper's "
+                "SBB: 80)",
+                r.at("swing_up_steps").get<int>());
+  return swing + fmt::format("\ntest set: {}/{} starts solved, {}/{} non-trivial", r.at("test_solved").get<int>(),
+                             r.at("test_count").get<int>(), r.at("test_solved_non_trivial").get<int>(),
+                             r.at("test_non_trivial").get<int>());
 }
 
 namespace {
 
 void register_acrobot(Registry& r) {
   auto add = [&r](const char* name, const char* summary, Variant v) {
-    r.add_task({name, summary, schema(v),
-                [](const Params& p) -> std::unique_ptr<Task> { return std::make_unique<AcrobotTask>(Settings::from(p)); },
-                ""});
+    r.add_task(
+        {name, summary, schema(v),
+         [](const Params& p) -> std::unique_ptr<Task> { return std::make_unique<AcrobotTask>(Settings::from(p)); },
+         ""});
   };
-  add("acrobot_handstand", "Acrobot handstand (Spong, RK4): dynamics and reward from a chosen start", Variant::Handstand);
-  add("acrobot_swingup", "Acrobot handstand from the hanging start; points biased to it (p_pf = 0.5)", Variant::SwingUp);
-  add("acrobot_generalization", "Acrobot handstand from uniform starts; judged on 200 test starts", Variant::Generalization);
+  add("acrobot_handstand", "Acrobot handstand (Spong, RK4): dynamics and reward from a chosen start",
+      Variant::Handstand);
+  add("acrobot_swingup", "Acrobot handstand from the hanging start; points biased to it (p_pf = 0.5)",
+      Variant::SwingUp);
+  add("acrobot_generalization", "Acrobot handstand from uniform starts; judged on 200 test starts",
+      Variant::Generalization);
 }
 
 }  // namespace

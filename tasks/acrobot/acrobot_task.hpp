@@ -24,9 +24,9 @@ struct Settings {
   Physics physics;
   CaptureRegion region;
   DurationReward duration = DurationReward::Faster;
-  int max_steps = 200;       // D_max
-  double p_pf = 0.5;         // probability a new point is the swing-up start
-  double offset = 0.05;      // ± offset of an offspring point from its parent
+  int max_steps = 200;   // D_max
+  double p_pf = 0.5;     // probability a new point is the swing-up start
+  double offset = 0.05;  // ± offset of an offspring point from its parent
   double start_theta1 = kHanging;
   int test_points = 200;
 

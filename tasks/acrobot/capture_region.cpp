@@ -27,8 +27,8 @@ RewardTerms reward_terms(const CaptureRegion& region, DurationReward duration, c
   }
   // Eq. 4 (SPEC §3 F_d: a faster arrival scores more unless as_printed)
   if (r.fv == 1.0) {
-    r.fd = duration == DurationReward::Faster ? static_cast<double>(d_max - ts) / d_max
-                                              : static_cast<double>(ts) / d_max;
+    r.fd =
+        duration == DurationReward::Faster ? static_cast<double>(d_max - ts) / d_max : static_cast<double>(ts) / d_max;
   }
   r.reward = (r.fp + r.fv + r.fd) / 3.0;
   r.in_capture = in_window && r.fv == 1.0;

@@ -4,7 +4,7 @@
 
 namespace neuroevo::acrobot {
 
-enum class VelocityRule { Any, All };           // Eq. 3 as printed ("or") / both velocities small
+enum class VelocityRule { Any, All };             // Eq. 3 as printed ("or") / both velocities small
 enum class DurationReward { Faster, AsPrinted };  // SPEC §3 F_d decision / t_s / D_max as printed
 
 struct CaptureRegion {
@@ -17,11 +17,11 @@ struct CaptureRegion {
 };
 
 struct RewardTerms {
-  double fp = 0.0;  // Eq. 2: position (1 inside the window, else the feet's normalised height)
-  double fv = 0.0;  // Eq. 3: velocity
-  double fd = 0.0;  // Eq. 4: duration
-  double reward = 0.0;        // (F_p + F_v + F_d) / 3
-  bool in_capture = false;    // F_p = F_v = 1: the episode ends here
+  double fp = 0.0;          // Eq. 2: position (1 inside the window, else the feet's normalised height)
+  double fv = 0.0;          // Eq. 3: velocity
+  double fd = 0.0;          // Eq. 4: duration
+  double reward = 0.0;      // (F_p + F_v + F_d) / 3
+  bool in_capture = false;  // F_p = F_v = 1: the episode ends here
 };
 
 // Terms after decision number `ts` (1 after the first decision) of at most `d_max`.

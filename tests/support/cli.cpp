@@ -15,8 +15,10 @@ std::string quote(const std::string& s) {
   std::ostringstream q;
   q << '\'';
   for (char c : s) {
-    if (c == '\'') q << "'\\''";
-    else q << c;
+    if (c == '\'')
+      q << "'\\''";
+    else
+      q << c;
   }
   q << '\'';
   return q.str();
@@ -31,7 +33,9 @@ std::string slurp(const std::filesystem::path& file) {
   return ss.str();
 }
 
-nlohmann::json read_json_file(const std::filesystem::path& file) { return nlohmann::json::parse(slurp(file)); }
+nlohmann::json read_json_file(const std::filesystem::path& file) {
+  return nlohmann::json::parse(slurp(file));
+}
 
 nlohmann::json comparable_summary(const std::filesystem::path& dir) {
   auto j = read_json_file(dir / "summary.json");
@@ -67,16 +71,15 @@ std::filesystem::path TempDir::write(const std::string& name, const std::string&
   return file;
 }
 
-CliResult run_cli(const std::vector<std::string>& args, const std::string& input,
-                  const std::vector<std::string>& env) {
+CliResult run_cli(const std::vector<std::string>& args, const std::string& input, const std::vector<std::string>& env) {
   TempDir io;
   const auto in = io.write("stdin", input);
   std::string cmd = "env";
   for (const auto& e : env) cmd += " " + quote(e);
   cmd += " " + quote(NEUROEVO_BIN);
   for (const auto& a : args) cmd += " " + quote(a);
-  cmd += " < " + quote(in.string()) + " > " + quote((io / "stdout").string()) + " 2> " +
-         quote((io / "stderr").string());
+  cmd +=
+      " < " + quote(in.string()) + " > " + quote((io / "stdout").string()) + " 2> " + quote((io / "stderr").string());
   const int status = std::system(cmd.c_str());
   CliResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

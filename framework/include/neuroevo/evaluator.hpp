@@ -31,9 +31,9 @@ struct Candidate {
 };
 
 struct EvaluationCounts {
-  std::uint64_t evaluations = 0;       // (policy, point) outcomes computed
-  std::uint64_t episodes = 0;          // episodes simulated
-  std::uint64_t simulation_steps = 0;  // decisions simulated
+  std::uint64_t evaluations = 0;                      // (policy, point) outcomes computed
+  std::uint64_t episodes = 0;                         // episodes simulated
+  std::uint64_t simulation_steps = 0;                 // decisions simulated
   std::optional<std::uint64_t> evaluations_to_solve;  // `evaluations` when the first solving outcome appeared
 };
 

@@ -25,12 +25,12 @@ struct ParamSpec {
   std::string key;
   ParamType type = ParamType::Double;
   ParamValue default_value;
-  std::optional<double> min;          // inclusive, numeric types only
-  std::optional<double> max;          // inclusive, numeric types only
-  std::vector<std::string> choices;   // Choice only
+  std::optional<double> min;         // inclusive, numeric types only
+  std::optional<double> max;         // inclusive, numeric types only
+  std::vector<std::string> choices;  // Choice only
   std::string doc;
 
-  std::string range_text() const;     // "[0, 1]", "any|all", "" when unbounded
+  std::string range_text() const;  // "[0, 1]", "any|all", "" when unbounded
 };
 
 // A value as given by the user, before it is checked against a schema.

@@ -17,12 +17,12 @@
 // Bumped whenever a public interface a plug-in compiles against changes incompatibly.
 #define NEUROEVO_PLUGIN_ABI_VERSION 1u
 
-#define NEUROEVO_PLUGIN(fn)                                                                              \
-  extern "C" __attribute__((visibility("default"))) std::uint32_t neuroevo_plugin_abi_version() {       \
-    return NEUROEVO_PLUGIN_ABI_VERSION;                                                                  \
-  }                                                                                                      \
+#define NEUROEVO_PLUGIN(fn)                                                                                \
+  extern "C" __attribute__((visibility("default"))) std::uint32_t neuroevo_plugin_abi_version() {          \
+    return NEUROEVO_PLUGIN_ABI_VERSION;                                                                    \
+  }                                                                                                        \
   extern "C" __attribute__((visibility("default"))) void neuroevo_plugin_register(neuroevo::Registry& r) { \
-    fn(r);                                                                                               \
+    fn(r);                                                                                                 \
   }
 
 namespace neuroevo {

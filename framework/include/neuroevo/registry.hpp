@@ -73,8 +73,8 @@ class Registry {
 #define NEUROEVO_CONCAT_INNER(a, b) a##b
 #define NEUROEVO_CONCAT(a, b) NEUROEVO_CONCAT_INNER(a, b)
 // Registers a built-in: `fn` is a function `void fn(neuroevo::Registry&)`, called once at start-up.
-#define NEUROEVO_REGISTER(fn)                                                   \
-  namespace {                                                                   \
-  [[maybe_unused]] const bool NEUROEVO_CONCAT(neuroevo_registered_, __LINE__) = \
-      ((fn)(::neuroevo::Registry::global()), true);                             \
+#define NEUROEVO_REGISTER(fn)                                                                                          \
+  namespace {                                                                                                          \
+  [[maybe_unused]] const bool NEUROEVO_CONCAT(neuroevo_registered_, __LINE__) = ((fn)(::neuroevo::Registry::global()), \
+                                                                                 true);                                \
   }

@@ -18,14 +18,14 @@
 namespace neuroevo {
 
 struct RunOptions {
-  std::filesystem::path config;                  // empty when resuming
-  std::vector<std::string> sets;                 // --set section.key=value
-  std::optional<std::uint64_t> seed;             // --seed
-  std::optional<int> threads;                    // --threads
-  std::optional<std::filesystem::path> out;      // --out
-  std::optional<std::filesystem::path> resume;   // --resume DIR
-  std::optional<int> stop_after;                 // stop as if interrupted once this many generations are done
-  bool progress = true;                          // progress display on stderr
+  std::filesystem::path config;                 // empty when resuming
+  std::vector<std::string> sets;                // --set section.key=value
+  std::optional<std::uint64_t> seed;            // --seed
+  std::optional<int> threads;                   // --threads
+  std::optional<std::filesystem::path> out;     // --out
+  std::optional<std::filesystem::path> resume;  // --resume DIR
+  std::optional<int> stop_after;                // stop as if interrupted once this many generations are done
+  bool progress = true;                         // progress display on stderr
 };
 
 struct RunOutcome {

@@ -1,0 +1,156 @@
+#include "program.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "neuroevo/errors.hpp"
+
+namespace neuroevo::lgp {
+namespace {
+
+bool reads_destination(Op op) { return op != Op::Cos && op != Op::Log && op != Op::Exp; }
+
+inline double apply(Op op, double x, double s) {
+  double r = 0.0;
+  switch (op) {
+    case Op::Add: r = x + s; break;
+    case Op::Sub: r = x - s; break;
+    case Op::Mul: r = x * s; break;
+    case Op::Div: r = x / s; break;
+    case Op::Cos: r = std::cos(s); break;
+    case Op::Log: r = std::log(std::abs(s)); break;
+    case Op::Exp: r = std::exp(s); break;
+    case Op::CondNegate: r = x < s ? -x : x; break;
+  }
+  return std::isfinite(r) ? r : 0.0;  // protected semantics (SPEC §4)
+}
+
+double run(const std::vector<Instruction>& code, int registers, std::span<const double> input) {
+  std::vector<double> r(static_cast<std::size_t>(registers), 0.0);
+  const auto n_in = input.size();
+  for (const auto& ins : code) {
+    const double s = ins.from_input ? input[ins.src % n_in] : r[ins.src];
+    r[ins.dst] = apply(ins.op, r[ins.dst], s);
+  }
+  return r[0];
+}
+
+}  // namespace
+
+Program::Program(std::vector<Instruction> code, int registers) : code_(std::move(code)), registers_(registers) {
+  analyse();
+}
+
+Instruction Program::random_instruction(const Shape& shape, Rng& rng) {
+  Instruction ins;
+  ins.op = static_cast<Op>(rng.below(kNumOps));
+  ins.dst = static_cast<std::uint8_t>(rng.below(static_cast<std::uint64_t>(shape.registers)));
+  ins.from_input = rng.bernoulli(0.5);
+  ins.src = static_cast<std::uint8_t>(
+      rng.below(static_cast<std::uint64_t>(ins.from_input ? shape.inputs : shape.registers)));
+  return ins;
+}
+
+Program Program::random(const Shape& shape, Rng& rng) {
+  const auto length = static_cast<std::size_t>(rng.between(1, shape.max_length));
+  std::vector<Instruction> code;
+  code.reserve(length);
+  for (std::size_t i = 0; i < length; ++i) code.push_back(random_instruction(shape, rng));
+  return Program(std::move(code), shape.registers);
+}
+
+void Program::analyse() {
+  // Backwards from the output: an instruction is effective if it writes a register that is read later on the way
+  // to R[0]. A write by cos/ln/exp overwrites its destination, so that register is no longer needed before it.
+  std::vector<std::uint8_t> needed(static_cast<std::size_t>(registers_), 0);
+  needed[0] = 1;
+  std::vector<Instruction> eff;
+  for (auto it = code_.rbegin(); it != code_.rend(); ++it) {
+    if (needed[it->dst] == 0) continue;
+    eff.push_back(*it);
+    if (!reads_destination(it->op)) needed[it->dst] = 0;
+    if (!it->from_input) needed[it->src] = 1;
+  }
+  std::reverse(eff.begin(), eff.end());
+  effective_ = std::move(eff);
+}
+
+void Program::mutate(const Shape& shape, const MutationRates& rates, Rng& rng) {
+  const auto before = code_;
+  const auto max_len = static_cast<std::size_t>(shape.max_length);
+  while (code_ == before) {
+    if (code_.size() > 1 && rng.bernoulli(rates.p_delete))
+      code_.erase(code_.begin() + static_cast<std::ptrdiff_t>(rng.below(code_.size())));
+    if (code_.size() < max_len && rng.bernoulli(rates.p_add))
+      code_.insert(code_.begin() + static_cast<std::ptrdiff_t>(rng.below(code_.size() + 1)),
+                   random_instruction(shape, rng));
+    if (rng.bernoulli(rates.p_mutate)) {
+      auto& ins = code_[rng.below(code_.size())];
+      switch (rng.below(4)) {  // one field: op, destination, source, or the mode bit
+        case 0: ins.op = static_cast<Op>(rng.below(kNumOps)); break;
+        case 1: ins.dst = static_cast<std::uint8_t>(rng.below(static_cast<std::uint64_t>(shape.registers))); break;
+        case 2:
+          ins.src = static_cast<std::uint8_t>(
+              rng.below(static_cast<std::uint64_t>(ins.from_input ? shape.inputs : shape.registers)));
+          break;
+        default:
+          ins.from_input = !ins.from_input;
+          ins.src = static_cast<std::uint8_t>(ins.src % (ins.from_input ? shape.inputs : shape.registers));
+          break;
+      }
+    }
+    if (code_.size() > 1 && rng.bernoulli(rates.p_swap)) {
+      const auto a = rng.below(code_.size());
+      const auto b = rng.below(code_.size());
+      std::swap(code_[a], code_[b]);
+    }
+  }
+  analyse();
+}
+
+nlohmann::json Program::to_json() const {
+  nlohmann::json code = nlohmann::json::array();
+  for (const auto& i : code_)
+    code.push_back({static_cast<int>(i.op), static_cast<int>(i.dst), static_cast<int>(i.src), i.from_input ? 1 : 0});
+  return code;
+}
+
+Program Program::from_json(const nlohmann::json& j, int registers) {
+  std::vector<Instruction> code;
+  for (const auto& row : j) {
+    const int op = row.at(0).get<int>(), dst = row.at(1).get<int>(), src = row.at(2).get<int>();
+    const bool input = row.at(3).get<int>() != 0;
+    if (op < 0 || op >= kNumOps || dst < 0 || dst >= registers || src < 0 || src > 255 ||
+        (!input && src >= registers))
+      throw UsageError("linear GP program: instruction " + row.dump() + " is out of range");
+    code.push_back({static_cast<Op>(op), static_cast<std::uint8_t>(dst), static_cast<std::uint8_t>(src), input});
+  }
+  if (code.empty()) throw UsageError("linear GP program: no instructions");
+  return Program(std::move(code), registers);
+}
+
+double execute(const Program& p, std::span<const double> input, bool skip_introns) {
+  return run(skip_introns ? p.effective() : p.code(), p.registers(), input);
+}
+
+void execute_batch(const Program& p, const Observations& obs, std::span<const int> lanes, std::span<double> out,
+                   Scratch& scratch) {
+  const auto n = lanes.size();
+  const auto regs = static_cast<std::size_t>(p.registers());
+  scratch.registers.assign(regs * n, 0.0);
+  double* r = scratch.registers.data();
+  const auto n_in = static_cast<std::size_t>(obs.cols());
+  for (const auto& ins : p.effective()) {
+    double* x = r + ins.dst * n;
+    if (ins.from_input) {
+      const auto col = static_cast<Eigen::Index>(ins.src % n_in);
+      for (std::size_t i = 0; i < n; ++i) x[i] = apply(ins.op, x[i], obs(lanes[i], col));
+    } else {
+      const double* s = r + ins.src * n;
+      for (std::size_t i = 0; i < n; ++i) x[i] = apply(ins.op, x[i], s[i]);
+    }
+  }
+  std::copy_n(r, n, out.begin());
+}
+
+}  // namespace neuroevo::lgp

@@ -1,0 +1,170 @@
+#include "policy_tree.hpp"
+
+#include <map>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "neuroevo/errors.hpp"
+
+namespace neuroevo::sbb {
+
+PolicyTree::PolicyTree(std::shared_ptr<const FrozenLevels> below, Node root, int observation_size, int num_actions)
+    : below_(std::move(below)), root_(std::move(root)), observation_size_(observation_size), num_actions_(num_actions) {}
+
+void PolicyTree::act(const Observations& obs, std::span<const std::uint8_t> active, std::span<int> actions) const {
+  std::vector<int> lanes;
+  lanes.reserve(active.size());
+  for (std::size_t i = 0; i < active.size(); ++i)
+    if (active[i] != 0) lanes.push_back(static_cast<int>(i));
+  thread_local lgp::Scratch scratch;
+  decide_lanes(root_, level(), obs, lanes, actions, scratch);
+}
+
+void PolicyTree::decide_lanes(const Node& node, int level, const Observations& obs, std::span<const int> lanes,
+                              std::span<int> actions, lgp::Scratch& scratch) const {
+  if (lanes.empty()) return;
+  const std::size_t n = lanes.size();
+  std::vector<double> best(n), bid(n);
+  std::vector<int> winner(n, 0);
+  for (std::size_t m = 0; m < node.members.size(); ++m) {
+    lgp::execute_batch(node.members[m].program, obs, lanes, m == 0 ? std::span<double>(best) : std::span<double>(bid),
+                       scratch);
+    if (m == 0) continue;
+    for (std::size_t i = 0; i < n; ++i)
+      if (bid[i] > best[i]) {  // strictly higher: ties go to the first symbiont in the host's order (SPEC §4)
+        best[i] = bid[i];
+        winner[i] = static_cast<int>(m);
+      }
+  }
+  if (level == 0) {
+    for (std::size_t i = 0; i < n; ++i)
+      actions[static_cast<std::size_t>(lanes[i])] = node.members[static_cast<std::size_t>(winner[i])].action;
+    return;
+  }
+  // Meta actions: each lower host decides for the lanes routed to it.
+  std::map<int, std::vector<int>> routed;
+  for (std::size_t i = 0; i < n; ++i)
+    routed[node.members[static_cast<std::size_t>(winner[i])].action].push_back(lanes[i]);
+  const auto& lower = (*below_)[static_cast<std::size_t>(level - 1)];
+  for (const auto& [host, group] : routed)
+    decide_lanes(lower[static_cast<std::size_t>(host)], level - 1, obs, group, actions, scratch);
+}
+
+int PolicyTree::decide(std::span<const double> observation, std::vector<std::uint64_t>* path) const {
+  const Node* node = &root_;
+  for (int l = level();; --l) {
+    if (path != nullptr) path->push_back(node->id);
+    std::size_t winner = 0;
+    double best = 0.0;
+    for (std::size_t m = 0; m < node->members.size(); ++m) {
+      const double r0 = lgp::execute(node->members[m].program, observation);
+      if (m == 0 || r0 > best) {
+        best = r0;
+        winner = m;
+      }
+    }
+    const int action = node->members[winner].action;
+    if (l == 0) return action;
+    node = &(*below_)[static_cast<std::size_t>(l - 1)][static_cast<std::size_t>(action)];
+  }
+}
+
+nlohmann::json node_to_json(const Node& node) {
+  nlohmann::json members = nlohmann::json::array();
+  for (const auto& s : node.members)
+    members.push_back({{"id", s.id}, {"action", s.action}, {"program", s.program.to_json()}});
+  return {{"id", node.id}, {"symbionts", members}};
+}
+
+Node node_from_json(const nlohmann::json& j, int registers, int num_actions) {
+  Node node;
+  node.id = j.at("id").get<std::uint64_t>();
+  for (const auto& s : j.at("symbionts")) {
+    const int action = s.at("action").get<int>();
+    if (action < 0 || action >= num_actions)
+      throw UsageError(fmt::format("policy tree: host {} has a symbiont with action {} outside [0, {})", node.id,
+                                   action, num_actions));
+    node.members.push_back(
+        {s.at("id").get<std::uint64_t>(), action, lgp::Program::from_json(s.at("program"), registers)});
+  }
+  if (node.members.size() < 2) throw UsageError(fmt::format("policy tree: host {} has fewer than 2 symbionts", node.id));
+  return node;
+}
+
+nlohmann::json levels_to_json(const FrozenLevels& levels) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& level : levels) {
+    nlohmann::json hosts = nlohmann::json::array();
+    for (const auto& h : level) hosts.push_back(node_to_json(h));
+    j.push_back(hosts);
+  }
+  return j;
+}
+
+FrozenLevels levels_from_json(const nlohmann::json& j, int registers, int num_actions) {
+  FrozenLevels levels;
+  int level_actions = num_actions;
+  for (const auto& level : j) {
+    std::vector<Node> hosts;
+    for (const auto& h : level) hosts.push_back(node_from_json(h, registers, level_actions));
+    level_actions = static_cast<int>(hosts.size());
+    levels.push_back(std::move(hosts));
+  }
+  return levels;
+}
+
+nlohmann::json PolicyTree::to_json() const {
+  return {{"kind", kind()},
+          {"observation_size", observation_size_},
+          {"num_actions", num_actions_},
+          {"registers", root_.members.front().program.registers()},
+          {"levels", levels_to_json(*below_)},
+          {"root", node_to_json(root_)}};
+}
+
+std::unique_ptr<Policy> PolicyTree::from_json(const nlohmann::json& j) {
+  const int obs = j.at("observation_size").get<int>();
+  const int actions = j.at("num_actions").get<int>();
+  const int registers = j.at("registers").get<int>();
+  if (obs < 1 || actions < 2 || registers < 1 || registers > 255)
+    throw UsageError("policy tree: observation_size, num_actions or registers out of range");
+  auto below = std::make_shared<FrozenLevels>(levels_from_json(j.at("levels"), registers, actions));
+  const int root_actions = below->empty() ? actions : static_cast<int>(below->back().size());
+  Node root = node_from_json(j.at("root"), registers, root_actions);
+  return std::make_unique<PolicyTree>(std::move(below), std::move(root), obs, actions);
+}
+
+std::string PolicyTree::to_dot() const {
+  // Hosts are boxes, each symbiont an ellipse labelled with its action; arcs go host → symbiont → lower host.
+  std::ostringstream dot;
+  dot << "digraph policy_tree {\n  rankdir=TB;\n  node [fontname=\"Helvetica\"];\n";
+  std::set<std::pair<int, std::size_t>> drawn;
+  std::vector<std::tuple<int, const Node*, std::size_t>> todo{{level(), &root_, 0}};
+  while (!todo.empty()) {
+    auto [l, node, index] = todo.back();
+    todo.pop_back();
+    if (!drawn.insert({l, l == level() ? std::size_t{0} : index}).second) continue;
+    const std::string hname = l == level() ? "root" : fmt::format("h{}_{}", l, index);
+    dot << fmt::format("  {} [shape=box, style=bold, label=\"level {} host {}\\n{} symbionts\"];\n", hname, l,
+                       node->id, node->members.size());
+    for (std::size_t m = 0; m < node->members.size(); ++m) {
+      const auto& s = node->members[m];
+      const std::string sname = fmt::format("{}_s{}", hname, m);
+      const std::string label = l == 0 ? fmt::format("a = {}", s.action) : fmt::format("meta {}", s.action);
+      dot << fmt::format("  {} [shape=ellipse, label=\"symbiont {}\\n{}\\n{} / {} instr.\"];\n", sname, s.id, label,
+                         s.program.effective().size(), s.program.code().size());
+      dot << fmt::format("  {} -> {};\n", hname, sname);
+      if (l > 0) {
+        const auto target = static_cast<std::size_t>(s.action);
+        dot << fmt::format("  {} -> h{}_{};\n", sname, l - 1, target);
+        todo.emplace_back(l - 1, &(*below_)[static_cast<std::size_t>(l - 1)][target], target);
+      }
+    }
+  }
+  dot << "}\n";
+  return dot.str();
+}
+
+}  // namespace neuroevo::sbb

@@ -1,0 +1,65 @@
+#pragma once
+// Policy trees (paper §2.4, SPEC §5). A Node is a host: a set of symbionts, each ⟨action, program⟩. At level 0 an
+// action is atomic (a task action); at level l > 0 it is the index of a host of the frozen level l − 1 (a meta
+// action). Evaluation is top-down at every decision: the node's highest bid wins; a meta action hands the same
+// decision to the referenced lower host, until an atomic action is reached.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "neuroevo/policy.hpp"
+#include "program.hpp"
+
+namespace neuroevo::sbb {
+
+struct Symbiont {
+  std::uint64_t id = 0;
+  int action = 0;
+  lgp::Program program;
+};
+
+struct Node {
+  std::uint64_t id = 0;                // the host's id
+  std::vector<Symbiont> members;       // in the host's order (ties go to the first)
+};
+
+// Frozen levels 0 … L−1; level l's hosts are the actions of level l + 1.
+using FrozenLevels = std::vector<std::vector<Node>>;
+
+nlohmann::json node_to_json(const Node& node);
+// Throws UsageError when an action is outside [0, num_actions) or the host has fewer than two symbionts.
+Node node_from_json(const nlohmann::json& j, int registers, int num_actions);
+nlohmann::json levels_to_json(const FrozenLevels& levels);
+// Level 0's actions are the task's `num_actions`; level l's are the hosts of level l − 1.
+FrozenLevels levels_from_json(const nlohmann::json& j, int registers, int num_actions);
+
+class PolicyTree final : public StatelessPolicy {
+ public:
+  PolicyTree(std::shared_ptr<const FrozenLevels> below, Node root, int observation_size, int num_actions);
+
+  std::string kind() const override { return "sbb_policy_tree"; }
+  int observation_size() const override { return observation_size_; }
+  int num_actions() const override { return num_actions_; }
+  void act(const Observations& obs, std::span<const std::uint8_t> active, std::span<int> actions) const override;
+  nlohmann::json to_json() const override;
+  static std::unique_ptr<Policy> from_json(const nlohmann::json& j);
+
+  // Graphviz DOT of the tree reachable from the root, like the paper's Figure 3.
+  std::string to_dot() const;
+
+  int level() const { return static_cast<int>(below_->size()); }
+  const Node& root() const { return root_; }
+  const FrozenLevels& below() const { return *below_; }
+  // The atomic action of one observation, and the hosts visited on the way (root first), for tests and tracing.
+  int decide(std::span<const double> observation, std::vector<std::uint64_t>* path = nullptr) const;
+
+ private:
+  void decide_lanes(const Node& node, int level, const Observations& obs, std::span<const int> lanes,
+                    std::span<int> actions, lgp::Scratch& scratch) const;
+  std::shared_ptr<const FrozenLevels> below_;
+  Node root_;
+  int observation_size_;
+  int num_actions_;
+};
+
+}  // namespace neuroevo::sbb

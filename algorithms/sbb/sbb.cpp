@@ -1,0 +1,291 @@
+#include "sbb.hpp"
+
+#include <algorithm>
+#include <fstream>
+#include <numeric>
+
+#include <fmt/format.h>
+
+#include "neuroevo/errors.hpp"
+#include "neuroevo/registry.hpp"
+#include "shared_fitness.hpp"
+
+namespace neuroevo::sbb {
+
+ParamSchema schema(int default_levels) {
+  ParamSchema s;
+  s.add_int("generations", 1000, 1, 100000000, "t_max: generations per level (Table 2).")
+      .add_int("levels", default_levels, 1, 16, "Levels of the policy tree; each level runs t_max generations (§2.4).")
+      .add_bool("stop_when_solved", false, "Stop at the end of a level whose champion already solves the task.")
+      .add_int("host_population", 120, 2, 100000, "H_size: hosts after breeding (Table 2).")
+      .add_int("host_gap", 60, 1, 100000, "H_gap: hosts replaced per generation (Table 2).")
+      .add_int("point_population", 120, 1, 100000, "P_size: points (Table 2).")
+      .add_int("point_gap", 20, 0, 100000, "P_gap: points replaced per generation (Table 2).")
+      .add_int("max_host_size", 10, 2, 1000, "ω: most symbionts per host (Table 2).")
+      .add_int("registers", 8, 1, 64, "numRegisters of every program (Table 2).")
+      .add_int("max_program_size", 48, 1, 10000, "maxProgSize: most instructions per program (Table 2).")
+      .add_double("p_md", 0.7, 0.0, 0.999, "Repeat probability of symbiont deletion from a child host (Table 2).")
+      .add_double("p_ma", 0.7, 0.0, 0.999, "Repeat probability of symbiont addition to a child host (Table 2).")
+      .add_double("p_mm", 0.2, 0.0, 1.0, "Probability each member of a child host is cloned and mutated (Table 2).")
+      .add_double("p_mn", 0.1, 0.0, 1.0, "Probability a cloned symbiont's action is redrawn (Table 2).")
+      .add_double("p_delete", 0.5, 0.0, 1.0, "Program mutation: probability of deleting an instruction (Table 2).")
+      .add_double("p_add", 0.5, 0.0, 1.0, "Program mutation: probability of inserting an instruction (Table 2).")
+      .add_double("p_mutate", 1.0, 0.0, 1.0, "Program mutation: probability of changing one field (Table 2).")
+      .add_double("p_swap", 1.0, 0.0, 1.0, "Program mutation: probability of swapping two instructions (Table 2).");
+  return s;
+}
+
+Settings Settings::from(const Params& p) {
+  Settings s;
+  s.generations = p.get_int32("generations");
+  s.levels = p.get_int32("levels");
+  s.stop_when_solved = p.get_bool("stop_when_solved");
+  s.host_size = p.get_int32("host_population");
+  s.host_gap = p.get_int32("host_gap");
+  s.point_size = p.get_int32("point_population");
+  s.point_gap = p.get_int32("point_gap");
+  s.rates.max_host_size = p.get_int32("max_host_size");
+  s.shape.registers = p.get_int32("registers");
+  s.shape.max_length = p.get_int32("max_program_size");
+  s.rates.p_md = p.get_double("p_md");
+  s.rates.p_ma = p.get_double("p_ma");
+  s.rates.p_mm = p.get_double("p_mm");
+  s.rates.p_mn = p.get_double("p_mn");
+  s.rates.program = {p.get_double("p_delete"), p.get_double("p_add"), p.get_double("p_mutate"),
+                     p.get_double("p_swap")};
+  if (s.host_gap >= s.host_size)
+    throw UsageError(fmt::format("sbb: host_gap ({}) must be smaller than host_population ({})", s.host_gap,
+                                 s.host_size));
+  if (s.point_gap >= s.point_size && s.point_gap > 0)
+    throw UsageError(fmt::format("sbb: point_gap ({}) must be smaller than point_population ({})", s.point_gap,
+                                 s.point_size));
+  if (s.rates.program.p_delete + s.rates.program.p_add + s.rates.program.p_mutate + s.rates.program.p_swap <= 0.0)
+    throw UsageError("sbb: at least one of p_delete, p_add, p_mutate, p_swap must be positive");
+  return s;
+}
+
+int Sbb::level_actions() const {
+  return level_ == 0 ? num_actions_ : static_cast<int>(frozen_->back().size());
+}
+
+SymbiontPool Sbb::pool() {
+  SymbiontPool p;
+  p.ids = [this]() -> const std::vector<std::uint64_t>& { return symbiont_ids_; };
+  p.action_of = [this](std::uint64_t id) { return symbionts_.at(id).action; };
+  p.program_of = [this](std::uint64_t id) -> const lgp::Program& { return symbionts_.at(id).program; };
+  p.clone = [this](std::uint64_t /*parent*/, lgp::Program program, int action) {
+    const std::uint64_t id = next_symbiont_id_++;
+    symbionts_.emplace(id, Symbiont{id, action, std::move(program)});
+    symbiont_ids_.push_back(id);  // ids only grow, so the list stays sorted
+    return id;
+  };
+  return p;
+}
+
+Sbb::Host Sbb::make_host(std::vector<std::uint64_t> members, const Task& /*task*/) {
+  Node node;
+  node.id = next_host_id_++;
+  for (auto id : members) node.members.push_back(symbionts_.at(id));
+  Host h{node.id, std::move(members), nullptr};
+  h.policy = std::make_shared<PolicyTree>(frozen_, std::move(node), observation_size_, num_actions_);
+  return h;
+}
+
+void Sbb::start_level(const Task& task, Rng& rng) {
+  // Hosts of two new symbionts with different actions and random programs, grown to a random size ≤ ω with
+  // existing symbionts (SPEC §4 initialisation).
+  const int actions = level_actions();
+  auto p = pool();
+  hosts_.clear();
+  for (int i = 0; i < s_.host_size - s_.host_gap; ++i) {
+    const int a = static_cast<int>(rng.below(static_cast<std::uint64_t>(actions)));
+    int b = static_cast<int>(rng.below(static_cast<std::uint64_t>(actions - 1)));
+    if (b >= a) ++b;
+    std::vector<std::uint64_t> members{p.clone(0, lgp::Program::random(s_.shape, rng), a),
+                                       p.clone(0, lgp::Program::random(s_.shape, rng), b)};
+    const auto target = static_cast<std::size_t>(rng.between(2, s_.rates.max_host_size));
+    while (members.size() < target) {
+      std::vector<std::uint64_t> candidates;
+      for (auto id : symbiont_ids_)
+        if (std::find(members.begin(), members.end(), id) == members.end()) candidates.push_back(id);
+      if (candidates.empty()) break;
+      members.push_back(candidates[rng.below(candidates.size())]);
+    }
+    hosts_.push_back(make_host(std::move(members), task));
+  }
+}
+
+void Sbb::initialize(RunContext& ctx) {
+  observation_size_ = ctx.task.observation_size();
+  num_actions_ = ctx.task.num_actions();
+  s_.shape.inputs = observation_size_;
+  level_ = 0;
+  frozen_ = std::make_shared<FrozenLevels>();
+  Rng point_rng = Rng::stream(ctx.seed, {tag("sbb/points/initial")});
+  points_ = PointPopulation(ctx.task, s_.point_size, point_rng);
+  Rng rng = Rng::stream(ctx.seed, {tag("sbb/level"), 0});
+  start_level(ctx.task, rng);
+}
+
+void Sbb::freeze_level(const Task& task) {
+  // SPEC §5: the whole host population becomes the next level's action set; host index = meta action.
+  auto levels = std::make_shared<FrozenLevels>(*frozen_);
+  std::vector<Node> nodes;
+  for (const auto& h : hosts_) nodes.push_back(h.policy->root());
+  levels->push_back(std::move(nodes));
+  frozen_ = std::move(levels);
+  ++level_;
+  symbionts_.clear();
+  symbiont_ids_.clear();
+  (void)task;
+}
+
+void Sbb::collect_garbage() {
+  std::set<std::uint64_t> referenced;
+  for (const auto& h : hosts_) referenced.insert(h.members.begin(), h.members.end());
+  std::erase_if(symbionts_, [&](const auto& e) { return !referenced.contains(e.first); });
+  std::erase_if(symbiont_ids_, [&](std::uint64_t id) { return !referenced.contains(id); });
+}
+
+GenerationReport Sbb::run_generation(RunContext& ctx, int generation) {
+  const auto g = static_cast<std::uint64_t>(generation);
+  if (generation / s_.generations > level_) {
+    freeze_level(ctx.task);
+    Rng level_rng = Rng::stream(ctx.seed, {tag("sbb/level"), static_cast<std::uint64_t>(level_)});
+    start_level(ctx.task, level_rng);
+  }
+  // 1. points
+  if (generation > 0) {
+    Rng point_rng = Rng::stream(ctx.seed, {tag("sbb/points"), g});
+    points_.replace(ctx.task, s_.point_gap, point_rng);
+  }
+  // 2. breed H_gap children from the surviving hosts
+  Rng rng = Rng::stream(ctx.seed, {tag("sbb/breed"), g});
+  const std::size_t survivors = hosts_.size();
+  auto p = pool();
+  for (int i = 0; i < s_.host_gap; ++i) {
+    const auto& parent = hosts_[rng.below(survivors)];
+    auto child = vary_host(parent.members, s_.rates, s_.shape, level_actions(), p, rng);
+    hosts_.push_back(make_host(std::move(child), ctx.task));
+  }
+  // 3. evaluate (cached pairs are not replayed)
+  std::vector<Candidate> candidates;
+  candidates.reserve(hosts_.size());
+  for (const auto& h : hosts_) candidates.push_back({h.id, h.policy.get()});
+  const OutcomeTable table = ctx.evaluator.evaluate(candidates, points_.points());
+  // 4. shared fitness (Eq. 1) and raw mean outcome
+  const std::vector<double> shared = shared_fitness(table);
+  std::vector<double> mean(hosts_.size(), 0.0);
+  for (std::size_t i = 0; i < hosts_.size(); ++i) {
+    for (std::size_t k = 0; k < table.num_points; ++k) mean[i] += table.at(i, k).fitness;
+    mean[i] /= static_cast<double>(std::max<std::size_t>(table.num_points, 1));
+  }
+  // The champion: the best mean outcome on the current points (ties to the older host).
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < hosts_.size(); ++i)
+    if (mean[i] > mean[best]) best = i;
+  champion_ = hosts_[best].policy;
+  champion_fitness_ = mean[best];
+  const double mean_all = std::accumulate(mean.begin(), mean.end(), 0.0) / static_cast<double>(mean.size());
+  // 5. remove the H_gap hosts of lowest shared fitness (ties: the older host goes first), then orphaned symbionts
+  std::vector<std::size_t> order(hosts_.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return shared[a] < shared[b]; });
+  std::vector<std::uint8_t> removed(hosts_.size(), 0);
+  for (int i = 0; i < s_.host_gap; ++i) removed[order[static_cast<std::size_t>(i)]] = 1;
+  std::vector<Host> kept;
+  kept.reserve(hosts_.size());
+  for (std::size_t i = 0; i < hosts_.size(); ++i)
+    if (removed[i] == 0) kept.push_back(std::move(hosts_[i]));
+  hosts_ = std::move(kept);
+  collect_garbage();
+  std::vector<std::uint64_t> live;
+  for (const auto& h : hosts_) live.push_back(h.id);
+  ctx.evaluator.retain(live, points_.points());
+
+  // A level that ends with a solving champion can end the run (SPEC §5).
+  if (s_.stop_when_solved && (generation + 1) % s_.generations == 0) {
+    if (const auto sp = ctx.task.success_point())
+      finished_early_ = run_episodes(ctx.task, *champion_, std::span<const Point>(&*sp, 1)).front().solved;
+  }
+  double host_size = 0.0;
+  for (const auto& h : hosts_) host_size += static_cast<double>(h.members.size());
+  return {champion_fitness_,
+          mean_all,
+          {{"level", level_},
+           {"symbionts", static_cast<double>(symbionts_.size())},
+           {"mean_host_size", host_size / static_cast<double>(hosts_.size())}}};
+}
+
+nlohmann::json Sbb::save_state() const {
+  nlohmann::json hosts = nlohmann::json::array();
+  for (const auto& h : hosts_) hosts.push_back({{"id", h.id}, {"members", h.members}});
+  nlohmann::json syms = nlohmann::json::array();
+  for (const auto& [id, s] : symbionts_) syms.push_back({{"id", id}, {"action", s.action}, {"program", s.program.to_json()}});
+  return {{"points", points_.to_json()},
+          {"hosts", hosts},
+          {"symbionts", syms},
+          {"level", level_},
+          {"next_host_id", next_host_id_},
+          {"next_symbiont_id", next_symbiont_id_},
+          {"finished_early", finished_early_},
+          {"champion", champion_ ? champion_->to_json() : nlohmann::json(nullptr)},
+          {"champion_fitness", champion_fitness_},
+          {"frozen", levels_to_json(*frozen_)}};
+}
+
+void Sbb::load_state(const nlohmann::json& state, RunContext& ctx) {
+  observation_size_ = ctx.task.observation_size();
+  num_actions_ = ctx.task.num_actions();
+  s_.shape.inputs = observation_size_;
+  points_ = PointPopulation::from_json(state.at("points"));
+  level_ = state.at("level").get<int>();
+  next_host_id_ = state.at("next_host_id").get<std::uint64_t>();
+  next_symbiont_id_ = state.at("next_symbiont_id").get<std::uint64_t>();
+  finished_early_ = state.at("finished_early").get<bool>();
+  champion_fitness_ = state.at("champion_fitness").get<double>();
+  frozen_ = std::make_shared<FrozenLevels>(levels_from_json(state.at("frozen"), s_.shape.registers, num_actions_));
+  symbionts_.clear();
+  symbiont_ids_.clear();
+  for (const auto& s : state.at("symbionts")) {
+    const auto id = s.at("id").get<std::uint64_t>();
+    symbionts_.emplace(id, Symbiont{id, s.at("action").get<int>(),
+                                    lgp::Program::from_json(s.at("program"), s_.shape.registers)});
+    symbiont_ids_.push_back(id);
+  }
+  hosts_.clear();
+  for (const auto& h : state.at("hosts")) {
+    Node node;
+    node.id = h.at("id").get<std::uint64_t>();
+    const auto members = h.at("members").get<std::vector<std::uint64_t>>();
+    for (auto id : members) node.members.push_back(symbionts_.at(id));
+    Host host{node.id, members, nullptr};
+    host.policy = std::make_shared<PolicyTree>(frozen_, std::move(node), observation_size_, num_actions_);
+    hosts_.push_back(std::move(host));
+  }
+  champion_.reset();
+  if (!state.at("champion").is_null()) {
+    auto p = PolicyTree::from_json(state.at("champion"));
+    champion_ = std::shared_ptr<const PolicyTree>(static_cast<PolicyTree*>(p.release()));
+  }
+}
+
+void Sbb::write_artifacts(const std::filesystem::path& out_dir) const {
+  if (!champion_) return;
+  std::ofstream(out_dir / "champion.dot") << champion_->to_dot();
+}
+
+namespace {
+
+void register_sbb(Registry& r) {
+  r.add_algorithm({"sbb", "Symbiotic bid-based GP (Lichodzijewski & Heywood; Doucette et al. 2012)", schema(1),
+                   [](const Params& p) -> std::unique_ptr<Algorithm> { return std::make_unique<Sbb>(p); }, ""});
+  r.add_algorithm({"hsbb", "Hierarchical SBB: policy trees built level by level (levels = 2 by default)", schema(2),
+                   [](const Params& p) -> std::unique_ptr<Algorithm> { return std::make_unique<Sbb>(p); }, ""});
+  r.add_policy_kind({"sbb_policy_tree", &PolicyTree::from_json, ""});
+}
+
+}  // namespace
+}  // namespace neuroevo::sbb
+
+NEUROEVO_REGISTER(neuroevo::sbb::register_sbb)

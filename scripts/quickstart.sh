@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# The main job (README): installs what is missing, builds neuroevo, runs the quick SBB swing-up experiment on the
+# Acrobot (progress on stderr), then draws its pictures. Extra arguments go to `neuroevo run` (e.g. --seed 3).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+config=${NEUROEVO_QUICKSTART_CONFIG:-configs/quick/acrobot_swingup_sbb.yaml}
+scripts/install-deps.sh --plots
+scripts/build.sh --target neuroevo
+out=results/quickstart-$(date +%Y%m%d-%H%M%S)
+build/bin/neuroevo run "$config" --out "$out" "$@"
+python3 scripts/plot_run.py "$out"
