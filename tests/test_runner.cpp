@@ -235,3 +235,76 @@ TEST(Runner, SeveralRunsUseConsecutiveSeeds) {
   ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "s5").string(), "--seed", "5", "--quiet"}).exit_code, 0);
   EXPECT_EQ(comparable_summary(out / "run-001"), comparable_summary(dir / "s5"));
 }
+
+TEST(Runner, AFinishedHierarchicalRunTakesAnotherLevelFromItsCheckpoint) {
+  TempDir dir;
+  const auto cfg = dir.write("h.yaml", R"(experiment:
+  name: extend
+  seed: 3
+task:
+  name: acrobot_swingup
+  max_steps: 40
+algorithm:
+  name: sbb
+  levels: 1
+  generations: 4
+  host_population: 16
+  host_gap: 8
+  point_population: 12
+  point_gap: 3
+)");
+  // The reference: two levels in one go.
+  ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "two").string(), "--set", "algorithm.levels=2", "--quiet"})
+                .exit_code,
+            0);
+  const auto one = dir / "one";
+  ASSERT_EQ(run_cli({"run", cfg.string(), "--out", one.string(), "--quiet"}).exit_code, 0);
+  EXPECT_EQ(read_json_file(one / "summary.json").at("levels"), 1);
+  // Another key may not change on resume.
+  auto r = run_cli({"run", "--resume", one.string(), "--set", "algorithm.p_md=0.5"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("a resumed run cannot change these keys"), std::string::npos) << r.err;
+  r = run_cli({"run", "--resume", one.string(), "--set", "task.max_steps=50"});
+  EXPECT_EQ(r.exit_code, 2);
+  // Adding a level continues the finished run and ends exactly where the two-level run ended.
+  r = run_cli({"run", "--resume", one.string(), "--set", "algorithm.levels=2", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto s = read_json_file(one / "summary.json");
+  EXPECT_EQ(s.at("levels"), 2);
+  EXPECT_EQ(s.at("generations"), 8);
+  EXPECT_EQ(comparable_summary(one), comparable_summary(dir / "two"));
+  EXPECT_EQ(slurp(one / "champion.json"), slurp(dir / "two" / "champion.json"));
+  EXPECT_NE(slurp(one / "config.yaml").find("levels: 2"), std::string::npos);
+  EXPECT_NE(slurp(one / "champion.dot").find("level 1 host"), std::string::npos);
+}
+
+TEST(Runner, SbbIsIdenticalAtOneAndTwoThreadsAndAfterAResume) {
+  TempDir dir;
+  const auto cfg = dir.write("s.yaml", R"(experiment:
+  name: sbb_determinism
+  seed: 8
+  checkpoint_every: 3
+task:
+  name: acrobot_swingup
+  max_steps: 60
+algorithm:
+  name: hsbb
+  generations: 5
+  host_population: 20
+  host_gap: 10
+  point_population: 16
+  point_gap: 4
+)");
+  ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "t1").string(), "--threads", "1", "--quiet"}).exit_code, 0);
+  ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "t2").string(), "--threads", "2", "--quiet"}).exit_code, 0);
+  EXPECT_EQ(comparable_summary(dir / "t1"), comparable_summary(dir / "t2"));
+  EXPECT_EQ(slurp(dir / "t1" / "champion.json"), slurp(dir / "t2" / "champion.json"));
+  EXPECT_EQ(log_without_wall(dir / "t1"), log_without_wall(dir / "t2"));
+  // Stopped in the middle of level 1 (generation 7 of 10), then resumed at another thread count.
+  ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "r").string(), "--stop-after", "7", "--quiet"}).exit_code,
+            130);
+  ASSERT_EQ(run_cli({"run", "--resume", (dir / "r").string(), "--threads", "1", "--quiet"}).exit_code, 0);
+  EXPECT_EQ(comparable_summary(dir / "t1"), comparable_summary(dir / "r"));
+  EXPECT_EQ(slurp(dir / "t1" / "champion.json"), slurp(dir / "r" / "champion.json"));
+  EXPECT_EQ(read_json_file(dir / "t1" / "summary.json").at("levels"), 2);
+}

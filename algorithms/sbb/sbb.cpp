@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <fstream>
 #include <numeric>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -228,7 +229,6 @@ nlohmann::json Sbb::save_state() const {
           {"level", level_},
           {"next_host_id", next_host_id_},
           {"next_symbiont_id", next_symbiont_id_},
-          {"finished_early", finished_early_},
           {"champion", champion_ ? champion_->to_json() : nlohmann::json(nullptr)},
           {"champion_fitness", champion_fitness_},
           {"frozen", levels_to_json(*frozen_)}};
@@ -242,7 +242,7 @@ void Sbb::load_state(const nlohmann::json& state, RunContext& ctx) {
   level_ = state.at("level").get<int>();
   next_host_id_ = state.at("next_host_id").get<std::uint64_t>();
   next_symbiont_id_ = state.at("next_symbiont_id").get<std::uint64_t>();
-  finished_early_ = state.at("finished_early").get<bool>();
+  finished_early_ = false;  // a stop at a solved level is not carried into a continued run
   champion_fitness_ = state.at("champion_fitness").get<double>();
   frozen_ = std::make_shared<FrozenLevels>(levels_from_json(state.at("frozen"), s_.shape.registers, num_actions_));
   symbionts_.clear();
@@ -268,6 +268,14 @@ void Sbb::load_state(const nlohmann::json& state, RunContext& ctx) {
     auto p = PolicyTree::from_json(state.at("champion"));
     champion_ = std::shared_ptr<const PolicyTree>(static_cast<PolicyTree*>(p.release()));
   }
+}
+
+bool Sbb::can_continue_from(const Params& previous) const {
+  for (const auto& [key, value] : params_.values()) {
+    if (key == "levels" || key == "stop_when_solved") continue;
+    if (previous.values().at(key) != value) return false;
+  }
+  return params_.get_int("levels") >= previous.get_int("levels");
 }
 
 void Sbb::write_artifacts(const std::filesystem::path& out_dir) const {

@@ -33,7 +33,7 @@ struct Settings {
 
 class Sbb final : public Algorithm {
  public:
-  explicit Sbb(const Params& p) : s_(Settings::from(p)) {}
+  explicit Sbb(const Params& p) : params_(p), s_(Settings::from(p)) {}
 
   void initialize(RunContext& ctx) override;
   GenerationReport run_generation(RunContext& ctx, int generation) override;
@@ -45,6 +45,8 @@ class Sbb final : public Algorithm {
   nlohmann::json save_state() const override;
   void load_state(const nlohmann::json& state, RunContext& ctx) override;
   void write_artifacts(const std::filesystem::path& out_dir) const override;
+  // A finished run can go on with more levels (SPEC §5); nothing else may change.
+  bool can_continue_from(const Params& previous) const override;
 
   // Read access for tests.
   struct Host {
@@ -66,6 +68,7 @@ class Sbb final : public Algorithm {
   SymbiontPool pool();
   void collect_garbage();
 
+  Params params_;
   Settings s_;
   PointPopulation points_;
   std::map<std::uint64_t, Symbiont> symbionts_;

@@ -46,22 +46,28 @@ ExperimentConfig single_run_config(ExperimentConfig config, std::uint64_t seed) 
 
 // What a checkpoint must match to be resumed: everything that can change a result (not threads, batch width,
 // output folder or display settings).
-std::string run_identity(const ResolvedExperiment& r) {
+nlohmann::json identity_json(const ResolvedExperiment& r) {
   nlohmann::json experiment = r.experiment.to_json();
   for (const char* key : {"threads", "batch_width", "output", "progress_every", "checkpoint_every"})
     experiment.erase(key);
-  return nlohmann::json{{"experiment", experiment},
-                        {"task", r.task_name},
-                        {"task_params", r.task.to_json()},
-                        {"algorithm", r.algorithm_name},
-                        {"algorithm_params", r.algorithm.to_json()}}
-      .dump();
+  return {{"experiment", experiment},
+          {"task", r.task_name},
+          {"task_params", r.task.to_json()},
+          {"algorithm", r.algorithm_name},
+          {"algorithm_params", r.algorithm.to_json()}};
+}
+
+std::string run_identity(const ResolvedExperiment& r) {
+  return identity_json(r).dump();
 }
 
 class SingleRun {
  public:
-  SingleRun(const ResolvedExperiment& resolved, std::filesystem::path dir, bool progress)
+  // `previous`: when resuming with changed parameters, the experiment the checkpoint was written with.
+  SingleRun(const ResolvedExperiment& resolved, std::filesystem::path dir, bool progress,
+            const ResolvedExperiment* previous = nullptr)
       : resolved_(resolved),
+        previous_(previous),
         dir_(std::move(dir)),
         progress_enabled_(progress),
         task_(Registry::global().task(resolved.task_name).create(resolved.task)),
@@ -75,16 +81,20 @@ class SingleRun {
   bool run(bool resuming, std::optional<int> stop_after, nlohmann::json& summary) {
     const std::string identity = run_identity(resolved_);
     int generation = 0;
+    const bool changed = previous_ != nullptr && run_identity(*previous_) != identity;
     if (resuming && std::filesystem::exists(dir_ / "checkpoint.json")) {
-      generation = restore(identity);
+      bool finished = false;
+      generation = restore(previous_ != nullptr ? run_identity(*previous_) : identity, changed, finished);
+      if (finished && !changed) {
+        summary = read_json(dir_ / "summary.json", "summary");
+        return true;
+      }
     } else {
+      if (changed)
+        throw UsageError(fmt::format("{}: --set with --resume needs a checkpoint to continue from", dir_.string()));
       algorithm_->initialize(ctx_);
     }
-    if (!resuming) write_file_atomic(dir_ / "config.yaml", to_yaml(resolved_));
-    if (resuming && std::filesystem::exists(dir_ / "summary.json") && generation >= algorithm_->planned_generations()) {
-      summary = read_json(dir_ / "summary.json", "summary");
-      return true;
-    }
+    if (!resuming || changed) write_file_atomic(dir_ / "config.yaml", to_yaml(resolved_));
 
     const int planned = algorithm_->planned_generations();
     Progress progress(progress_enabled_, resolved_.experiment.get_int32("progress_every"), generation, planned);
@@ -101,9 +111,8 @@ class SingleRun {
       const auto evaluated = static_cast<double>(evaluator_.counts().evaluations - evaluations_at_start);
       progress.update(generation, report.best_fitness, elapsed > 0 ? evaluated / elapsed : 0.0);
       const bool stop = stop_requested().load() || (stop_after && generation >= *stop_after);
-      if (stop || generation % checkpoint_every == 0 || generation == planned)
-        checkpoint(identity, generation, wall_before_ + elapsed);
-      if (stop && generation < planned) {
+      if (stop || generation % checkpoint_every == 0) checkpoint(identity, generation, wall_before_ + elapsed, false);
+      if (stop && generation < planned && !algorithm_->finished_early()) {
         stopped = true;
         break;
       }
@@ -112,15 +121,17 @@ class SingleRun {
     const double wall =
         wall_before_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (stopped) return false;
-    checkpoint(identity, generation, wall);
     summary = finish(generation, wall);
+    checkpoint(identity, generation, wall, true);
     return true;
   }
 
   const Task& task() const { return *task_; }
 
  private:
-  int restore(const std::string& identity) {
+  // Loads the checkpoint, which must have been written with `identity`. With `changed` the run continues with
+  // the new parameters, which the algorithm must accept.
+  int restore(const std::string& identity, bool changed, bool& finished) {
     const auto file = dir_ / "checkpoint.json";
     const nlohmann::json cp = read_json(file, "checkpoint");
     try {
@@ -129,6 +140,17 @@ class SingleRun {
       if (cp.at("identity").get<std::string>() != identity)
         throw UsageError(fmt::format("{}: the checkpoint was written by a different config than {}", file.string(),
                                      (dir_ / "config.yaml").string()));
+      if (changed) {
+        auto before = identity_json(*previous_), now = identity_json(resolved_);
+        before.erase("algorithm_params");
+        now.erase("algorithm_params");
+        if (before != now || !algorithm_->can_continue_from(previous_->algorithm))
+          throw UsageError(
+              fmt::format("{}: a resumed run cannot change these keys (algorithm '{}' accepts only "
+                          "changes that continue the same run, such as more levels)",
+                          dir_.string(), resolved_.algorithm_name));
+      }
+      finished = cp.value("finished", false);
       algorithm_->load_state(cp.at("algorithm"), ctx_);
       evaluator_.load(cp.at("evaluator"));
       wall_before_ = cp.at("wall_seconds").get<double>();
@@ -182,10 +204,14 @@ class SingleRun {
     out << fmt::format(",{:.3f}\n", wall);
   }
 
-  void checkpoint(const std::string& identity, int generation, double wall) {
-    nlohmann::json cp = {{"format", kCheckpointFormat},   {"version", kCheckpointVersion},
-                         {"identity", identity},          {"generation", generation},
-                         {"wall_seconds", wall},          {"algorithm", algorithm_->save_state()},
+  void checkpoint(const std::string& identity, int generation, double wall, bool finished) {
+    nlohmann::json cp = {{"format", kCheckpointFormat},
+                         {"version", kCheckpointVersion},
+                         {"finished", finished},
+                         {"identity", identity},
+                         {"generation", generation},
+                         {"wall_seconds", wall},
+                         {"algorithm", algorithm_->save_state()},
                          {"evaluator", evaluator_.save()}};
     write_file_atomic(dir_ / "checkpoint.json", cp.dump() + "\n");
   }
@@ -222,6 +248,7 @@ class SingleRun {
 
  private:
   const ResolvedExperiment& resolved_;
+  const ResolvedExperiment* previous_;
   std::filesystem::path dir_;
   bool progress_enabled_;
   std::unique_ptr<Task> task_;
@@ -248,17 +275,22 @@ void print_result(const nlohmann::json& s, const std::string& headline, const st
 
 RunOutcome run_experiment(const RunOptions& options) {
   ExperimentConfig config;
+  std::optional<ExperimentConfig> previous;  // resuming with --set: the config the run was written with
   const bool resuming = options.resume.has_value();
   if (resuming) {
-    if (!options.config.empty() || !options.sets.empty() || options.seed || options.out)
+    if (!options.config.empty() || options.seed || options.out)
       throw UsageError(
-          "--resume continues a run with the config it was started with: give no CONFIG, --set, --seed "
-          "or --out (--threads is allowed: it never changes a result)");
+          "--resume continues a run with the config it was started with: give no CONFIG, --seed or --out "
+          "(--threads is allowed: it never changes a result; --set only for changes the algorithm accepts)");
     const auto cfg = *options.resume / "config.yaml";
     if (!std::filesystem::exists(cfg))
       throw UsageError(fmt::format("{}: not a run folder (there is no config.yaml)", options.resume->string()));
     config = load_experiment_config(cfg);
     config.experiment["output"] = GivenValue{options.resume->string(), "--resume"};
+    if (!options.sets.empty()) {
+      previous = config;
+      for (const auto& s : options.sets) apply_override(config, s);
+    }
   } else {
     if (options.config.empty()) throw UsageError("run: give a CONFIG.yaml (or --resume DIR)");
     config = load_experiment_config(options.config);
@@ -269,6 +301,8 @@ RunOutcome run_experiment(const RunOptions& options) {
   if (options.threads) config.experiment["threads"] = GivenValue{std::to_string(*options.threads), "--threads"};
 
   const ResolvedExperiment resolved = resolve_experiment(config, Registry::global());
+  std::optional<ResolvedExperiment> resolved_previous;
+  if (previous) resolved_previous = resolve_experiment(*previous, Registry::global());
   const auto out = output_folder(resolved);
   // Build the plug-ins once before anything is written: a parameter combination the task or algorithm rejects
   // fails here, with the output folder untouched.
@@ -288,7 +322,7 @@ RunOutcome run_experiment(const RunOptions& options) {
   outcome.out_dir = out;
   std::filesystem::create_directories(out);
   if (runs == 1) {
-    SingleRun run(resolved, out, options.progress);
+    SingleRun run(resolved, out, options.progress, resolved_previous ? &*resolved_previous : nullptr);
     const bool done = run.run(resuming, options.stop_after, outcome.summary);
     outcome.interrupted = !done;
     if (done) print_result(outcome.summary, run.headline(), out);
@@ -300,10 +334,12 @@ RunOutcome run_experiment(const RunOptions& options) {
   for (int i = 0; i < runs; ++i) {
     const auto dir = out / fmt::format("run-{:03}", i);
     const bool resume_this = resuming && folder_has_files(dir);
-    const ResolvedExperiment one =
-        resolve_experiment(single_run_config(config, base_seed + static_cast<std::uint64_t>(i)), Registry::global());
+    const auto seed = base_seed + static_cast<std::uint64_t>(i);
+    const ResolvedExperiment one = resolve_experiment(single_run_config(config, seed), Registry::global());
+    std::optional<ResolvedExperiment> one_previous;
+    if (previous) one_previous = resolve_experiment(single_run_config(*previous, seed), Registry::global());
     std::filesystem::create_directories(dir);
-    SingleRun run(one, dir, options.progress);
+    SingleRun run(one, dir, options.progress, one_previous ? &*one_previous : nullptr);
     nlohmann::json summary;
     if (!run.run(resume_this, options.stop_after, summary)) {
       outcome.interrupted = true;

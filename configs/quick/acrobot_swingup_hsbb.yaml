@@ -1,0 +1,6 @@
+# A quick two-level run (about a minute): 150 generations per level at the paper's population sizes.
+extends: ../paper/acrobot_swingup_hsbb.yaml
+experiment:
+  name: quick_swingup_hsbb
+algorithm:
+  generations: 150
