@@ -24,7 +24,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
-find_package(spdlog REQUIRED)
+find_package(spdlog REQUIRED)  # diagnostics on stderr
 
 # Warnings for our own code. Floating-point contraction is off everywhere so that a scalar and a vectorised path
 # (and any two compilers' schedules) give bit-identical results (SPEC §8).
@@ -39,6 +39,7 @@ if(NEUROEVO_WERROR)
   target_compile_options(neuroevo_warnings INTERFACE -Werror)
 endif()
 
+include(GNUInstallDirs)
 include(cmake/NeuroevoBuiltins.cmake)
 
 add_subdirectory(framework)

@@ -1,4 +1,6 @@
 add_executable(neuroevo main.cpp commands.cpp)
-target_link_libraries(neuroevo PRIVATE neuroevo::framework neuroevo_warnings CLI11::CLI11 fmt::fmt)
+install(TARGETS neuroevo RUNTIME DESTINATION bin)
+target_link_libraries(neuroevo PRIVATE neuroevo::framework neuroevo_warnings CLI11::CLI11 fmt::fmt spdlog::spdlog)
 neuroevo_link_builtins(neuroevo)
-set_target_properties(neuroevo PROPERTIES BUILD_RPATH "$<TARGET_FILE_DIR:neuroevo_framework>")
+set_target_properties(neuroevo PROPERTIES BUILD_RPATH "$<TARGET_FILE_DIR:neuroevo_framework>"
+                                          INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

@@ -4,6 +4,8 @@
 #include <iostream>
 
 #include <fmt/format.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
 #include "commands.hpp"
@@ -24,6 +26,9 @@ int run_cli(int argc, char** argv) {
   std::vector<std::string> plugins;
   app.add_option("--plugin", plugins, "Load a plug-in library (repeatable); NEUROEVO_PLUGIN_PATH folders load too")
       ->check(CLI::ExistingFile);
+  std::string log_level = "info";
+  app.add_option("--log-level", log_level, "Diagnostics on stderr: debug, info, warn, error or off")
+      ->check(CLI::IsMember({"debug", "info", "warn", "error", "off"}));
   app.fallthrough();
 
   app.add_subcommand("list", "List every registered algorithm and task");
@@ -82,6 +87,11 @@ int run_cli(int argc, char** argv) {
     app.exit(e);
     return 2;
   }
+
+  auto logger = spdlog::stderr_color_mt("neuroevo");
+  logger->set_pattern("neuroevo: %l: %v");
+  logger->set_level(spdlog::level::from_str(quiet && log_level == "info" ? std::string("warn") : log_level));
+  spdlog::set_default_logger(logger);
 
   auto& registry = neuroevo::Registry::global();
   for (const auto& p : neuroevo::plugins_on_search_path()) neuroevo::load_plugin(p, registry);

@@ -17,10 +17,25 @@ add_library(neuroevo_framework SHARED
   src/trajectory.cpp
 )
 add_library(neuroevo::framework ALIAS neuroevo_framework)
-set_target_properties(neuroevo_framework PROPERTIES OUTPUT_NAME neuroevo VERSION ${PROJECT_VERSION} SOVERSION 0)
+set_target_properties(neuroevo_framework PROPERTIES OUTPUT_NAME neuroevo EXPORT_NAME framework
+                                                    VERSION ${PROJECT_VERSION} SOVERSION 0)
 target_include_directories(neuroevo_framework PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(neuroevo_framework
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE neuroevo_warnings TBB::tbb yaml-cpp fmt::fmt ${CMAKE_DL_LIBS})
+  PRIVATE neuroevo_warnings TBB::tbb yaml-cpp fmt::fmt spdlog::spdlog ${CMAKE_DL_LIBS})
+
+# The SDK as an installed CMake package: find_package(neuroevo) gives neuroevo::framework (plugins/README.md).
+include(CMakePackageConfigHelpers)
+install(TARGETS neuroevo_framework EXPORT neuroevoTargets
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/neuroevo DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT neuroevoTargets NAMESPACE neuroevo:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/neuroevo)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/neuroevoConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/neuroevoConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/neuroevo)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/neuroevoConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/neuroevoConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/neuroevoConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/neuroevo)

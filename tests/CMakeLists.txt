@@ -2,13 +2,12 @@ include(GoogleTest)
 find_package(GTest REQUIRED)
 
 # Plug-in fixtures: built exactly as an outside plug-in (a MODULE library against the SDK target only).
-add_library(line_task_plugin MODULE plugin_fixture/line_task.cpp)
-target_link_libraries(line_task_plugin PRIVATE neuroevo::framework neuroevo_warnings)
+# (plugins/line_walk is the example plug-in the tests load; it is built by plugins/CMakeLists.txt.)
 add_library(bad_abi_plugin MODULE plugin_fixture/bad_abi.cpp)
 target_link_libraries(bad_abi_plugin PRIVATE neuroevo::framework neuroevo_warnings)
 add_library(not_a_plugin MODULE plugin_fixture/not_a_plugin.cpp)
 target_link_libraries(not_a_plugin PRIVATE neuroevo_warnings)
-set_target_properties(line_task_plugin bad_abi_plugin not_a_plugin PROPERTIES
+set_target_properties(bad_abi_plugin not_a_plugin PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/test-plugins PREFIX "")
 
 add_library(neuroevo_test_support STATIC support/cli.cpp)
@@ -17,8 +16,9 @@ target_link_libraries(neuroevo_test_support PUBLIC neuroevo::framework GTest::gt
 target_compile_definitions(neuroevo_test_support PUBLIC
   NEUROEVO_BIN="$<TARGET_FILE:neuroevo>"
   NEUROEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  NEUROEVO_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins"
   NEUROEVO_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test-plugins")
-add_dependencies(neuroevo_test_support neuroevo line_task_plugin bad_abi_plugin not_a_plugin)
+add_dependencies(neuroevo_test_support neuroevo line_walk bad_abi_plugin not_a_plugin)
 
 # One small executable per component (pagmo2 style); each links the built-in plug-ins so the registry is complete.
 function(neuroevo_test name)
@@ -40,3 +40,9 @@ neuroevo_test(test_runner)
 neuroevo_test(test_plugin)
 neuroevo_test(test_linear_gp)
 neuroevo_test(test_sbb)
+
+# The SDK as an outside plug-in author gets it: install it, build plugins/line_walk out of tree against the
+# installed package, and load the result into the installed neuroevo.
+add_test(NAME Sdk.OutOfTreePluginBuildsAndLoads
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sdk_out_of_tree.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR}/plugins/line_walk)
+set_tests_properties(Sdk.OutOfTreePluginBuildsAndLoads PROPERTIES TIMEOUT 300)

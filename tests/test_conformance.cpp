@@ -13,7 +13,7 @@ namespace {
 Registry& registry_with_plugins() {
   static bool loaded = false;
   if (!loaded) {
-    load_plugin(test::plugin_path("line_task_plugin"), Registry::global());
+    load_plugin(test::plugin_path("line_walk"), Registry::global());
     loaded = true;
   }
   return Registry::global();

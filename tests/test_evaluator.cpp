@@ -156,7 +156,7 @@ TEST(Evaluator, EvaluationsToSolveIsTheCountAtTheFirstSolvingPair) {
 TEST(Evaluator, EvaluationsToSolveCountsInRequestOrder) {
   // The line_walk plug-in's success point is x = 3; walking left (action 0) solves it in 6 decisions, walking right
   // never does. Request: [right, left] × [x = −4, x = 3, x = 1]. The first solving pair is (left, x = 3), the 5th.
-  load_plugin(test::plugin_path("line_task_plugin"), Registry::global());
+  load_plugin(test::plugin_path("line_walk"), Registry::global());
   const auto& e = Registry::global().task("line_walk");
   const auto task = e.create(e.schema.defaults());
   Eigen::MatrixXd left = Eigen::MatrixXd::Zero(3, 2), right = Eigen::MatrixXd::Zero(3, 2);

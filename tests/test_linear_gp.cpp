@@ -12,17 +12,20 @@ using namespace neuroevo::lgp;
 
 namespace {
 
-Instruction reg(Op op, int dst, int src) { return {op, static_cast<std::uint8_t>(dst), static_cast<std::uint8_t>(src), false}; }
-Instruction in(Op op, int dst, int src) { return {op, static_cast<std::uint8_t>(dst), static_cast<std::uint8_t>(src), true}; }
+Instruction reg(Op op, int dst, int src) {
+  return {op, static_cast<std::uint8_t>(dst), static_cast<std::uint8_t>(src), false};
+}
+Instruction in(Op op, int dst, int src) {
+  return {op, static_cast<std::uint8_t>(dst), static_cast<std::uint8_t>(src), true};
+}
 
 }  // namespace
 
 TEST(LinearGp, InstructionSemanticsByHand) {
   const std::vector<double> x{2.0, -3.0, 0.5, 4.0};
   // R0 = 0 + x0 = 2; R1 = cos(x2) ; R0 = R0 * x1 = -6; R0 = R0 - R1; if (R0 < x3) R0 = -R0
-  const Program p({in(Op::Add, 0, 0), in(Op::Cos, 1, 2), in(Op::Mul, 0, 1), reg(Op::Sub, 0, 1),
-                   in(Op::CondNegate, 0, 3)},
-                  8);
+  const Program p(
+      {in(Op::Add, 0, 0), in(Op::Cos, 1, 2), in(Op::Mul, 0, 1), reg(Op::Sub, 0, 1), in(Op::CondNegate, 0, 3)}, 8);
   EXPECT_DOUBLE_EQ(execute(p, x), -(2.0 * -3.0 - std::cos(0.5)));
   // exp and ln(|·|): R2 = exp(x0) = e², R0 = ln|R2| = 2 (then R0 = R0 / x3 = 0.5)
   const Program q({in(Op::Exp, 2, 0), reg(Op::Log, 0, 2), in(Op::Div, 0, 3)}, 8);
@@ -36,8 +39,8 @@ TEST(LinearGp, InstructionSemanticsByHand) {
 TEST(LinearGp, ProtectedSemanticsReplaceNonFiniteByZero) {
   const std::vector<double> x{0.0, 1000.0, 1.0, 1.0};
   EXPECT_EQ(execute(Program({in(Op::Add, 0, 2), in(Op::Div, 0, 0)}, 8), x), 0.0);  // 1 / 0
-  EXPECT_EQ(execute(Program({in(Op::Log, 0, 0)}, 8), x), 0.0);                       // ln 0
-  EXPECT_EQ(execute(Program({in(Op::Exp, 0, 1)}, 8), x), 0.0);                       // e^1000
+  EXPECT_EQ(execute(Program({in(Op::Log, 0, 0)}, 8), x), 0.0);                     // ln 0
+  EXPECT_EQ(execute(Program({in(Op::Exp, 0, 1)}, 8), x), 0.0);                     // e^1000
   // registers start at 0: 0 / 0 is NaN → 0
   EXPECT_EQ(execute(Program({reg(Op::Div, 0, 1)}, 8), x), 0.0);
 }
@@ -121,4 +124,19 @@ TEST(LinearGp, SaveAndLoad) {
   EXPECT_THROW(Program::from_json(nlohmann::json::parse("[[9,0,0,0]]"), 8), std::exception);
   EXPECT_THROW(Program::from_json(nlohmann::json::parse("[[0,8,0,0]]"), 8), std::exception);
   EXPECT_THROW(Program::from_json(nlohmann::json::parse("[]"), 8), std::exception);
+}
+
+TEST(LinearGp, MutationEndsEvenWhenTheRatesCannotChangeTheProgram) {
+  // Only swaps, on two identical instructions: no swap changes anything, so the bounded loop flips a mode bit.
+  Rng rng(1);
+  const Shape shape{8, 4, 2};
+  Program p({in(Op::Add, 0, 1), in(Op::Add, 0, 1)}, 8);
+  const Program before = p;
+  p.mutate(shape, {0.0, 0.0, 0.0, 1.0}, rng);
+  EXPECT_FALSE(p == before);
+  // A one-instruction program with only deletion enabled (deletion needs two instructions).
+  Program q({in(Op::Cos, 0, 2)}, 8);
+  q.mutate({8, 4, 1}, {1.0, 0.0, 0.0, 0.0}, rng);
+  EXPECT_EQ(q.code().size(), 1u);
+  EXPECT_FALSE(q.code()[0].from_input);
 }

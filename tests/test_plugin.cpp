@@ -26,9 +26,9 @@ std::string load_error(const std::filesystem::path& file) {
 }  // namespace
 
 TEST(Plugin, LoadsATaskIntoTheRegistry) {
-  load_plugin(plugin_path("line_task_plugin"), Registry::global());
+  load_plugin(plugin_path("line_walk"), Registry::global());
   const auto& e = Registry::global().task("line_walk");
-  EXPECT_NE(e.origin.find("line_task_plugin.so"), std::string::npos);
+  EXPECT_NE(e.origin.find("line_walk.so"), std::string::npos);
   const auto task = e.create(e.schema.defaults());
   const std::vector<Point> pts{{{1.0}}};
   auto batch = task->start(pts);
@@ -38,7 +38,7 @@ TEST(Plugin, LoadsATaskIntoTheRegistry) {
   EXPECT_TRUE(batch->outcome(0).solved);  // 1.0 − 0.5 − 0.5 = 0
   EXPECT_EQ(batch->outcome(0).steps, 2);
   // Loading the same file again is harmless.
-  EXPECT_NO_THROW(load_plugin(plugin_path("line_task_plugin"), Registry::global()));
+  EXPECT_NO_THROW(load_plugin(plugin_path("line_walk"), Registry::global()));
 }
 
 TEST(Plugin, LoadFailuresAreClearUsageErrors) {
@@ -58,8 +58,8 @@ TEST(Plugin, AnExperimentRunsWithAPluginTask) {
                              "experiment:\n  name: line\n  seed: 2\ntask:\n  name: line_walk\n  max_steps: 20\n"
                              "algorithm:\n  name: random_search\n  generations: 10\n  samples: 5\n  points: 8\n");
   const auto out = dir / "out";
-  auto r = run_cli(
-      {"run", cfg.string(), "--plugin", plugin_path("line_task_plugin").string(), "--out", out.string(), "--quiet"});
+  auto r =
+      run_cli({"run", cfg.string(), "--plugin", plugin_path("line_walk").string(), "--out", out.string(), "--quiet"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto s = read_json_file(out / "summary.json");
   EXPECT_EQ(s.at("task"), "line_walk");
@@ -70,12 +70,12 @@ TEST(Plugin, AnExperimentRunsWithAPluginTask) {
 
   // The same through the search path, and `list` shows where it came from.
   r = run_cli({"list"}, "",
-              {"NEUROEVO_PLUGIN_PATH=" + plugin_path("line_task_plugin").parent_path().string() +
+              {"NEUROEVO_PLUGIN_PATH=" + plugin_path("line_walk").parent_path().string() +
                "/nothing-here:" + dir.path().string()});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out.find("line_walk"), std::string::npos);  // this dir holds no plug-in
   TempDir only;
-  std::filesystem::copy_file(plugin_path("line_task_plugin"), only / "line_task_plugin.so");
+  std::filesystem::copy_file(plugin_path("line_walk"), only / "line_walk.so");
   r = run_cli({"list"}, "", {"NEUROEVO_PLUGIN_PATH=" + only.path().string()});
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("line_walk"), std::string::npos) << r.out;

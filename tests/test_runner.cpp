@@ -205,14 +205,23 @@ TEST(Runner, CorruptOrForeignCheckpointsAreRefused) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("corrupt checkpoint"), std::string::npos) << r.err;
 
-  // A checkpoint written by another config.
-  dir.write("part/checkpoint.json", good);
-  auto config = slurp(part / "config.yaml");
+  // A checkpoint whose state was written by another config than the one it records.
+  j = nlohmann::json::parse(good);
+  auto config = j.at("config").get<std::string>();
   config.replace(config.find("samples: 6"), 10, "samples: 7");
-  dir.write("part/config.yaml", config);
+  j["config"] = config;
+  dir.write("part/checkpoint.json", j.dump());
   r = run_cli({"run", "--resume", part.string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("written by a different config"), std::string::npos) << r.err;
+  // The checkpoint, not config.yaml, is the source of truth: an edited config.yaml does not change the run.
+  dir.write("part/checkpoint.json", good);
+  auto yaml = slurp(part / "config.yaml");
+  yaml.replace(yaml.find("samples: 6"), 10, "samples: 7");
+  dir.write("part/config.yaml", yaml);
+  r = run_cli({"run", "--resume", part.string(), "--quiet"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(read_json_file(part / "summary.json").at("evaluations"), 12 * 6 * 10);
 
   r = run_cli({"run", "--resume", (dir / "nowhere").string()});
   EXPECT_EQ(r.exit_code, 2);
@@ -307,4 +316,17 @@ algorithm:
   EXPECT_EQ(comparable_summary(dir / "t1"), comparable_summary(dir / "r"));
   EXPECT_EQ(slurp(dir / "t1" / "champion.json"), slurp(dir / "r" / "champion.json"));
   EXPECT_EQ(read_json_file(dir / "t1" / "summary.json").at("levels"), 2);
+}
+
+TEST(Runner, ARunKilledBeforeItsFirstCheckpointStartsAgainCleanly) {
+  TempDir dir;
+  const auto cfg = dir.write("c.yaml", kConfig);
+  ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "full").string(), "--quiet"}).exit_code, 0);
+  const auto part = dir / "part";
+  ASSERT_EQ(run_cli({"run", cfg.string(), "--out", part.string(), "--stop-after", "3", "--quiet"}).exit_code, 130);
+  std::filesystem::remove(part / "checkpoint.json");  // as if killed after logging 3 generations, before a checkpoint
+  ASSERT_EQ(run_cli({"run", "--resume", part.string(), "--quiet"}).exit_code, 0);
+  EXPECT_EQ(rows(part / "generations.csv"), 12);
+  EXPECT_EQ(log_without_wall(dir / "full"), log_without_wall(part));
+  EXPECT_EQ(comparable_summary(dir / "full"), comparable_summary(part));
 }

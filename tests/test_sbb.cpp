@@ -63,9 +63,9 @@ TEST(SharedFitness, EquationOneOnAHandComputedTable) {
   for (double g : {1.0, 0.0, 0.0, 1.0, 0.5, 0.0, 0.0, 0.5, 0.0}) t.outcomes.push_back({g, false, 1});
   const auto s = shared_fitness(t);
   ASSERT_EQ(s.size(), 3u);
-  EXPECT_DOUBLE_EQ(s[0], 0.125);           // (1/2)³
-  EXPECT_DOUBLE_EQ(s[1], 0.125 + 0.125);   // (1/2)³ + (0.5/1)³
-  EXPECT_DOUBLE_EQ(s[2], 0.125);           // (0.5/1)³
+  EXPECT_DOUBLE_EQ(s[0], 0.125);          // (1/2)³
+  EXPECT_DOUBLE_EQ(s[1], 0.125 + 0.125);  // (1/2)³ + (0.5/1)³
+  EXPECT_DOUBLE_EQ(s[2], 0.125);          // (0.5/1)³
 }
 
 TEST(Sbb, PaperSizesComputeExactly8400OutcomesPerGeneration) {
@@ -92,7 +92,9 @@ TEST(Sbb, PopulationInvariantsHoldEveryGeneration) {
   const auto task = swingup(30);
   Evaluator ev(*task, 2);
   RunContext ctx{*task, ev, 11};
-  Sbb sbb(sbb_params({{"host_population", {"40", "t"}}, {"host_gap", {"20", "t"}}, {"point_population", {"30", "t"}},
+  Sbb sbb(sbb_params({{"host_population", {"40", "t"}},
+                      {"host_gap", {"20", "t"}},
+                      {"point_population", {"30", "t"}},
                       {"point_gap", {"6", "t"}}}));
   sbb.initialize(ctx);
   for (int g = 0; g < 25; ++g) {
@@ -215,8 +217,11 @@ TEST(HierarchicalSbb, FrozenLevelsStayBitIdenticalAndRouteDecisions) {
   const auto task = swingup(30);
   Evaluator ev(*task, 2);
   RunContext ctx{*task, ev, 3};
-  Sbb h(sbb_params({{"generations", {"3", "t"}}, {"host_population", {"20", "t"}}, {"host_gap", {"10", "t"}},
-                    {"point_population", {"16", "t"}}, {"point_gap", {"4", "t"}}},
+  Sbb h(sbb_params({{"generations", {"3", "t"}},
+                    {"host_population", {"20", "t"}},
+                    {"host_gap", {"10", "t"}},
+                    {"point_population", {"16", "t"}},
+                    {"point_gap", {"4", "t"}}},
                    "hsbb"));
   h.initialize(ctx);
   EXPECT_EQ(h.planned_generations(), 6);
@@ -275,8 +280,11 @@ TEST(PolicyTree, JsonRoundTripAndDotDrawing) {
   const auto task = swingup(30);
   Evaluator ev(*task, 1);
   RunContext ctx{*task, ev, 5};
-  Sbb h(sbb_params({{"generations", {"2", "t"}}, {"host_population", {"12", "t"}}, {"host_gap", {"6", "t"}},
-                    {"point_population", {"10", "t"}}, {"point_gap", {"2", "t"}}},
+  Sbb h(sbb_params({{"generations", {"2", "t"}},
+                    {"host_population", {"12", "t"}},
+                    {"host_gap", {"6", "t"}},
+                    {"point_population", {"10", "t"}},
+                    {"point_gap", {"2", "t"}}},
                    "hsbb"));
   h.initialize(ctx);
   for (int g = 0; g < 4; ++g) h.run_generation(ctx, g);
@@ -296,4 +304,52 @@ TEST(PolicyTree, JsonRoundTripAndDotDrawing) {
   auto bad = champion.to_json();
   bad["root"]["symbionts"][0]["action"] = 10000;
   EXPECT_THROW(Registry::global().load_policy(bad), UsageError);
+}
+
+TEST(Sbb, SettingsThatCannotWorkAreRefused) {
+  EXPECT_THROW(Sbb(sbb_params({{"levels", {"2", "t"}}, {"host_population", {"2", "t"}}, {"host_gap", {"1", "t"}}})),
+               UsageError);
+  EXPECT_THROW(Sbb(sbb_params({{"host_population", {"10", "t"}}, {"host_gap", {"10", "t"}}})), UsageError);
+  EXPECT_THROW(Sbb(sbb_params({{"point_population", {"10", "t"}}, {"point_gap", {"10", "t"}}})), UsageError);
+}
+
+TEST(Sbb, CorruptCheckpointStateIsAUsageError) {
+  const auto task = swingup(20);
+  Evaluator ev(*task, 1);
+  RunContext ctx{*task, ev, 1};
+  const auto p = sbb_params({{"host_population", {"8", "t"}},
+                             {"host_gap", {"4", "t"}},
+                             {"point_population", {"6", "t"}},
+                             {"point_gap", {"2", "t"}}});
+  Sbb a(p);
+  a.initialize(ctx);
+  a.run_generation(ctx, 0);
+  const auto good = a.save_state();
+  auto expect_refused = [&](nlohmann::json state, const std::string& what) {
+    Sbb b(p);
+    try {
+      b.load_state(state, ctx);
+      ADD_FAILURE() << "accepted: " << what;
+    } catch (const UsageError& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  auto s = good;
+  s["symbionts"][0]["action"] = 7;
+  expect_refused(s, "outside [0, 3)");
+  s = good;
+  s["hosts"][0]["members"] = {good["hosts"][0]["members"][0]};
+  expect_refused(s, "has 1 members");
+  s = good;
+  s["hosts"][0]["members"][1] = 999999;
+  expect_refused(s, "missing symbiont 999999");
+  s = good;
+  s["level"] = 1;
+  expect_refused(s, "does not match the 0 frozen levels");
+  s = good;
+  s["hosts"].erase(0);
+  expect_refused(s, "3 hosts, expected 4");
+  Sbb ok(p);
+  EXPECT_NO_THROW(ok.load_state(good, ctx));
+  EXPECT_EQ(ok.save_state(), good);
 }

@@ -8,19 +8,37 @@
 namespace neuroevo::lgp {
 namespace {
 
-bool reads_destination(Op op) { return op != Op::Cos && op != Op::Log && op != Op::Exp; }
+bool reads_destination(Op op) {
+  return op != Op::Cos && op != Op::Log && op != Op::Exp;
+}
 
 inline double apply(Op op, double x, double s) {
   double r = 0.0;
   switch (op) {
-    case Op::Add: r = x + s; break;
-    case Op::Sub: r = x - s; break;
-    case Op::Mul: r = x * s; break;
-    case Op::Div: r = x / s; break;
-    case Op::Cos: r = std::cos(s); break;
-    case Op::Log: r = std::log(std::abs(s)); break;
-    case Op::Exp: r = std::exp(s); break;
-    case Op::CondNegate: r = x < s ? -x : x; break;
+    case Op::Add:
+      r = x + s;
+      break;
+    case Op::Sub:
+      r = x - s;
+      break;
+    case Op::Mul:
+      r = x * s;
+      break;
+    case Op::Div:
+      r = x / s;
+      break;
+    case Op::Cos:
+      r = std::cos(s);
+      break;
+    case Op::Log:
+      r = std::log(std::abs(s));
+      break;
+    case Op::Exp:
+      r = std::exp(s);
+      break;
+    case Op::CondNegate:
+      r = x < s ? -x : x;
+      break;
   }
   return std::isfinite(r) ? r : 0.0;  // protected semantics (SPEC §4)
 }
@@ -46,8 +64,8 @@ Instruction Program::random_instruction(const Shape& shape, Rng& rng) {
   ins.op = static_cast<Op>(rng.below(kNumOps));
   ins.dst = static_cast<std::uint8_t>(rng.below(static_cast<std::uint64_t>(shape.registers)));
   ins.from_input = rng.bernoulli(0.5);
-  ins.src = static_cast<std::uint8_t>(
-      rng.below(static_cast<std::uint64_t>(ins.from_input ? shape.inputs : shape.registers)));
+  ins.src =
+      static_cast<std::uint8_t>(rng.below(static_cast<std::uint64_t>(ins.from_input ? shape.inputs : shape.registers)));
   return ins;
 }
 
@@ -78,7 +96,13 @@ void Program::analyse() {
 void Program::mutate(const Shape& shape, const MutationRates& rates, Rng& rng) {
   const auto before = code_;
   const auto max_len = static_cast<std::size_t>(shape.max_length);
-  while (code_ == before) {
+  for (int round = 0; code_ == before; ++round) {
+    if (round == 64) {  // rates that cannot change this program (e.g. only swaps of equal instructions)
+      auto& ins = code_[rng.below(code_.size())];
+      ins.from_input = !ins.from_input;  // a mode-bit flip always changes it
+      ins.src = static_cast<std::uint8_t>(ins.src % (ins.from_input ? shape.inputs : shape.registers));
+      break;
+    }
     if (code_.size() > 1 && rng.bernoulli(rates.p_delete))
       code_.erase(code_.begin() + static_cast<std::ptrdiff_t>(rng.below(code_.size())));
     if (code_.size() < max_len && rng.bernoulli(rates.p_add))
@@ -87,8 +111,12 @@ void Program::mutate(const Shape& shape, const MutationRates& rates, Rng& rng) {
     if (rng.bernoulli(rates.p_mutate)) {
       auto& ins = code_[rng.below(code_.size())];
       switch (rng.below(4)) {  // one field: op, destination, source, or the mode bit
-        case 0: ins.op = static_cast<Op>(rng.below(kNumOps)); break;
-        case 1: ins.dst = static_cast<std::uint8_t>(rng.below(static_cast<std::uint64_t>(shape.registers))); break;
+        case 0:
+          ins.op = static_cast<Op>(rng.below(kNumOps));
+          break;
+        case 1:
+          ins.dst = static_cast<std::uint8_t>(rng.below(static_cast<std::uint64_t>(shape.registers)));
+          break;
         case 2:
           ins.src = static_cast<std::uint8_t>(
               rng.below(static_cast<std::uint64_t>(ins.from_input ? shape.inputs : shape.registers)));
@@ -118,10 +146,12 @@ nlohmann::json Program::to_json() const {
 Program Program::from_json(const nlohmann::json& j, int registers) {
   std::vector<Instruction> code;
   for (const auto& row : j) {
+    if (!row.is_array() || row.size() != 4 ||
+        !std::all_of(row.begin(), row.end(), [](const nlohmann::json& v) { return v.is_number_integer(); }))
+      throw UsageError("linear GP program: instruction " + row.dump() + " is not four integers");
     const int op = row.at(0).get<int>(), dst = row.at(1).get<int>(), src = row.at(2).get<int>();
     const bool input = row.at(3).get<int>() != 0;
-    if (op < 0 || op >= kNumOps || dst < 0 || dst >= registers || src < 0 || src > 255 ||
-        (!input && src >= registers))
+    if (op < 0 || op >= kNumOps || dst < 0 || dst >= registers || src < 0 || src > 255 || (!input && src >= registers))
       throw UsageError("linear GP program: instruction " + row.dump() + " is out of range");
     code.push_back({static_cast<Op>(op), static_cast<std::uint8_t>(dst), static_cast<std::uint8_t>(src), input});
   }

@@ -14,15 +14,21 @@ LinearPolicy LinearPolicy::sample(int observation_size, int num_actions, double 
 }
 
 void LinearPolicy::act(const Observations& obs, std::span<const std::uint8_t> active, std::span<int> actions) const {
-  const auto n = static_cast<int>(w_.cols()) - 1;
-  // scores (lanes × actions) for the whole batch at once
-  const Eigen::MatrixXd scores =
-      (obs.matrix().leftCols(n) * w_.leftCols(n).transpose()).rowwise() + w_.col(n).transpose();
-  for (Eigen::Index i = 0; i < scores.rows(); ++i) {
+  // A fixed summation order per lane (not a matrix product, whose order Eigen picks by size), so a lane's action
+  // never depends on how many lanes share the batch.
+  const Eigen::Index n = w_.cols() - 1;
+  for (Eigen::Index i = 0; i < obs.rows(); ++i) {
     if (active[static_cast<std::size_t>(i)] == 0) continue;
     Eigen::Index best = 0;
-    for (Eigen::Index a = 1; a < scores.cols(); ++a)
-      if (scores(i, a) > scores(i, best)) best = a;
+    double best_score = 0.0;
+    for (Eigen::Index a = 0; a < w_.rows(); ++a) {
+      double score = w_(a, n);
+      for (Eigen::Index j = 0; j < n; ++j) score += w_(a, j) * obs(i, j);
+      if (a == 0 || score > best_score) {
+        best = a;
+        best_score = score;
+      }
+    }
     actions[static_cast<std::size_t>(i)] = static_cast<int>(best);
   }
 }

@@ -11,7 +11,10 @@
 namespace neuroevo::sbb {
 
 PolicyTree::PolicyTree(std::shared_ptr<const FrozenLevels> below, Node root, int observation_size, int num_actions)
-    : below_(std::move(below)), root_(std::move(root)), observation_size_(observation_size), num_actions_(num_actions) {}
+    : below_(std::move(below)),
+      root_(std::move(root)),
+      observation_size_(observation_size),
+      num_actions_(num_actions) {}
 
 void PolicyTree::act(const Observations& obs, std::span<const std::uint8_t> active, std::span<int> actions) const {
   std::vector<int> lanes;
@@ -82,14 +85,17 @@ Node node_from_json(const nlohmann::json& j, int registers, int num_actions) {
   Node node;
   node.id = j.at("id").get<std::uint64_t>();
   for (const auto& s : j.at("symbionts")) {
-    const int action = s.at("action").get<int>();
+    if (!s.at("action").is_number_integer()) throw UsageError(fmt::format("policy tree: host {}: bad action", node.id));
+    const auto action64 = s.at("action").get<std::int64_t>();
+    const int action = action64 < 0 || action64 > num_actions ? -1 : static_cast<int>(action64);
     if (action < 0 || action >= num_actions)
       throw UsageError(fmt::format("policy tree: host {} has a symbiont with action {} outside [0, {})", node.id,
                                    action, num_actions));
     node.members.push_back(
         {s.at("id").get<std::uint64_t>(), action, lgp::Program::from_json(s.at("program"), registers)});
   }
-  if (node.members.size() < 2) throw UsageError(fmt::format("policy tree: host {} has fewer than 2 symbionts", node.id));
+  if (node.members.size() < 2)
+    throw UsageError(fmt::format("policy tree: host {} has fewer than 2 symbionts", node.id));
   return node;
 }
 
@@ -147,8 +153,8 @@ std::string PolicyTree::to_dot() const {
     todo.pop_back();
     if (!drawn.insert({l, l == level() ? std::size_t{0} : index}).second) continue;
     const std::string hname = l == level() ? "root" : fmt::format("h{}_{}", l, index);
-    dot << fmt::format("  {} [shape=box, style=bold, label=\"level {} host {}\\n{} symbionts\"];\n", hname, l,
-                       node->id, node->members.size());
+    dot << fmt::format("  {} [shape=box, style=bold, label=\"level {} host {}\\n{} symbionts\"];\n", hname, l, node->id,
+                       node->members.size());
     for (std::size_t m = 0; m < node->members.size(); ++m) {
       const auto& s = node->members[m];
       const std::string sname = fmt::format("{}_s{}", hname, m);

@@ -52,16 +52,18 @@ Settings Settings::from(const Params& p) {
   s.rates.p_ma = p.get_double("p_ma");
   s.rates.p_mm = p.get_double("p_mm");
   s.rates.p_mn = p.get_double("p_mn");
-  s.rates.program = {p.get_double("p_delete"), p.get_double("p_add"), p.get_double("p_mutate"),
-                     p.get_double("p_swap")};
+  s.rates.program = {p.get_double("p_delete"), p.get_double("p_add"), p.get_double("p_mutate"), p.get_double("p_swap")};
   if (s.host_gap >= s.host_size)
-    throw UsageError(fmt::format("sbb: host_gap ({}) must be smaller than host_population ({})", s.host_gap,
-                                 s.host_size));
+    throw UsageError(
+        fmt::format("sbb: host_gap ({}) must be smaller than host_population ({})", s.host_gap, s.host_size));
   if (s.point_gap >= s.point_size && s.point_gap > 0)
-    throw UsageError(fmt::format("sbb: point_gap ({}) must be smaller than point_population ({})", s.point_gap,
-                                 s.point_size));
-  if (s.rates.program.p_delete + s.rates.program.p_add + s.rates.program.p_mutate + s.rates.program.p_swap <= 0.0)
-    throw UsageError("sbb: at least one of p_delete, p_add, p_mutate, p_swap must be positive");
+    throw UsageError(
+        fmt::format("sbb: point_gap ({}) must be smaller than point_population ({})", s.point_gap, s.point_size));
+  if (s.levels > 1 && s.host_size - s.host_gap < 2)
+    throw UsageError(
+        fmt::format("sbb: with levels > 1, host_population − host_gap ({}) is the next level's action "
+                    "count and must be at least 2",
+                    s.host_size - s.host_gap));
   return s;
 }
 
@@ -116,10 +118,19 @@ void Sbb::start_level(const Task& task, Rng& rng) {
   }
 }
 
-void Sbb::initialize(RunContext& ctx) {
-  observation_size_ = ctx.task.observation_size();
-  num_actions_ = ctx.task.num_actions();
+void Sbb::adopt_task(const Task& task) {
+  observation_size_ = task.observation_size();
+  num_actions_ = task.num_actions();
+  if (observation_size_ < 1 || num_actions_ < 2)
+    throw UsageError(
+        fmt::format("sbb needs a task with at least one observation and two actions (this one has {} "
+                    "and {})",
+                    observation_size_, num_actions_));
   s_.shape.inputs = observation_size_;
+}
+
+void Sbb::initialize(RunContext& ctx) {
+  adopt_task(ctx.task);
   level_ = 0;
   frozen_ = std::make_shared<FrozenLevels>();
   Rng point_rng = Rng::stream(ctx.seed, {tag("sbb/points/initial")});
@@ -222,7 +233,8 @@ nlohmann::json Sbb::save_state() const {
   nlohmann::json hosts = nlohmann::json::array();
   for (const auto& h : hosts_) hosts.push_back({{"id", h.id}, {"members", h.members}});
   nlohmann::json syms = nlohmann::json::array();
-  for (const auto& [id, s] : symbionts_) syms.push_back({{"id", id}, {"action", s.action}, {"program", s.program.to_json()}});
+  for (const auto& [id, s] : symbionts_)
+    syms.push_back({{"id", id}, {"action", s.action}, {"program", s.program.to_json()}});
   return {{"points", points_.to_json()},
           {"hosts", hosts},
           {"symbionts", syms},
@@ -231,26 +243,33 @@ nlohmann::json Sbb::save_state() const {
           {"next_symbiont_id", next_symbiont_id_},
           {"champion", champion_ ? champion_->to_json() : nlohmann::json(nullptr)},
           {"champion_fitness", champion_fitness_},
+          {"finished_early", finished_early_},
           {"frozen", levels_to_json(*frozen_)}};
 }
 
 void Sbb::load_state(const nlohmann::json& state, RunContext& ctx) {
-  observation_size_ = ctx.task.observation_size();
-  num_actions_ = ctx.task.num_actions();
-  s_.shape.inputs = observation_size_;
+  // A checkpoint is user input: everything that indexes something is checked (UsageError, never a crash).
+  adopt_task(ctx.task);
+  auto bad = [](const std::string& what) { return UsageError("sbb checkpoint: " + what); };
   points_ = PointPopulation::from_json(state.at("points"));
   level_ = state.at("level").get<int>();
   next_host_id_ = state.at("next_host_id").get<std::uint64_t>();
   next_symbiont_id_ = state.at("next_symbiont_id").get<std::uint64_t>();
-  finished_early_ = false;  // a stop at a solved level is not carried into a continued run
+  finished_early_ = state.at("finished_early").get<bool>();
   champion_fitness_ = state.at("champion_fitness").get<double>();
   frozen_ = std::make_shared<FrozenLevels>(levels_from_json(state.at("frozen"), s_.shape.registers, num_actions_));
+  if (level_ < 0 || static_cast<std::size_t>(level_) != frozen_->size())
+    throw bad(fmt::format("level {} does not match the {} frozen levels", level_, frozen_->size()));
+  const int actions = level_actions();
   symbionts_.clear();
   symbiont_ids_.clear();
   for (const auto& s : state.at("symbionts")) {
     const auto id = s.at("id").get<std::uint64_t>();
-    symbionts_.emplace(id, Symbiont{id, s.at("action").get<int>(),
-                                    lgp::Program::from_json(s.at("program"), s_.shape.registers)});
+    const int action = s.at("action").get<int>();
+    if (action < 0 || action >= actions || id >= next_symbiont_id_)
+      throw bad(
+          fmt::format("symbiont {} has action {} outside [0, {}) or an id beyond the counter", id, action, actions));
+    symbionts_.emplace(id, Symbiont{id, action, lgp::Program::from_json(s.at("program"), s_.shape.registers)});
     symbiont_ids_.push_back(id);
   }
   hosts_.clear();
@@ -258,11 +277,20 @@ void Sbb::load_state(const nlohmann::json& state, RunContext& ctx) {
     Node node;
     node.id = h.at("id").get<std::uint64_t>();
     const auto members = h.at("members").get<std::vector<std::uint64_t>>();
-    for (auto id : members) node.members.push_back(symbionts_.at(id));
+    if (members.size() < 2 || static_cast<int>(members.size()) > s_.rates.max_host_size)
+      throw bad(fmt::format("host {} has {} members", node.id, members.size()));
+    for (auto id : members) {
+      auto it = symbionts_.find(id);
+      if (it == symbionts_.end()) throw bad(fmt::format("host {} references a missing symbiont {}", node.id, id));
+      node.members.push_back(it->second);
+    }
     Host host{node.id, members, nullptr};
     host.policy = std::make_shared<PolicyTree>(frozen_, std::move(node), observation_size_, num_actions_);
     hosts_.push_back(std::move(host));
   }
+  if (static_cast<int>(hosts_.size()) != s_.host_size - s_.host_gap)
+    throw bad(fmt::format("{} hosts, expected {}", hosts_.size(), s_.host_size - s_.host_gap));
+  if (static_cast<int>(points_.size()) != s_.point_size) throw bad(fmt::format("{} points", points_.size()));
   champion_.reset();
   if (!state.at("champion").is_null()) {
     auto p = PolicyTree::from_json(state.at("champion"));
@@ -270,12 +298,14 @@ void Sbb::load_state(const nlohmann::json& state, RunContext& ctx) {
   }
 }
 
-bool Sbb::can_continue_from(const Params& previous) const {
+bool Sbb::continue_from(const Params& previous) {
   for (const auto& [key, value] : params_.values()) {
     if (key == "levels" || key == "stop_when_solved") continue;
     if (previous.values().at(key) != value) return false;
   }
-  return params_.get_int("levels") >= previous.get_int("levels");
+  if (params_.get_int("levels") < previous.get_int("levels")) return false;
+  finished_early_ = false;  // a run stopped at a solved level goes on when asked for more
+  return true;
 }
 
 void Sbb::write_artifacts(const std::filesystem::path& out_dir) const {

@@ -21,12 +21,12 @@ namespace neuroevo::sbb {
 ParamSchema schema(int default_levels);
 
 struct Settings {
-  int host_size = 120, host_gap = 60;      // H_size, H_gap
-  int point_size = 120, point_gap = 20;    // P_size, P_gap
-  int generations = 1000;                  // t_max per level
+  int host_size = 120, host_gap = 60;    // H_size, H_gap
+  int point_size = 120, point_gap = 20;  // P_size, P_gap
+  int generations = 1000;                // t_max per level
   int levels = 1;
   bool stop_when_solved = false;
-  lgp::Shape shape;                        // registers, max program size (inputs from the task)
+  lgp::Shape shape;  // registers, max program size (inputs from the task)
   VariationRates rates;
   static Settings from(const Params& p);
 };
@@ -46,7 +46,7 @@ class Sbb final : public Algorithm {
   void load_state(const nlohmann::json& state, RunContext& ctx) override;
   void write_artifacts(const std::filesystem::path& out_dir) const override;
   // A finished run can go on with more levels (SPEC §5); nothing else may change.
-  bool can_continue_from(const Params& previous) const override;
+  bool continue_from(const Params& previous) override;
 
   // Read access for tests.
   struct Host {
@@ -62,6 +62,7 @@ class Sbb final : public Algorithm {
   int level_actions() const;
 
  private:
+  void adopt_task(const Task& task);
   void start_level(const Task& task, Rng& rng);
   void freeze_level(const Task& task);
   Host make_host(std::vector<std::uint64_t> members, const Task& task);

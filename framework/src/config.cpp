@@ -22,6 +22,9 @@ GivenValues* section_of(ExperimentConfig& c, std::string_view name) {
   return nullptr;
 }
 
+void load_text(const std::string& text, const std::filesystem::path& file, ExperimentConfig& config,
+               std::set<std::filesystem::path>* seen);
+
 void load_into(const std::filesystem::path& file, ExperimentConfig& config, std::set<std::filesystem::path>& seen) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(file, ec))
@@ -30,9 +33,15 @@ void load_into(const std::filesystem::path& file, ExperimentConfig& config, std:
   if (!seen.insert(canonical).second)
     throw UsageError(fmt::format("{}: 'extends' forms a cycle through this file", file.string()));
 
+  load_text(read_file(file), file, config, &seen);
+}
+
+// Reads the sections of one config text into `config`; `extends` is followed only when `seen` is given.
+void load_text(const std::string& text, const std::filesystem::path& file, ExperimentConfig& config,
+               std::set<std::filesystem::path>* seen) {
   YAML::Node root;
   try {
-    root = YAML::Load(read_file(file));
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw UsageError(fmt::format("{}: invalid YAML: {}", where(file, e.mark), e.msg));
   }
@@ -41,11 +50,12 @@ void load_into(const std::filesystem::path& file, ExperimentConfig& config, std:
 
   // The base comes first so that this file's keys override it.
   if (auto ext = root["extends"]) {
-    if (!ext.IsScalar())
+    if (!ext.IsScalar() || seen == nullptr)
       throw ConfigError(where(file, ext.Mark()), "extends", "expected the path of another config file");
-    load_into(file.parent_path() / ext.as<std::string>(), config, seen);
+    load_into(file.parent_path() / ext.as<std::string>(), config, *seen);
   }
   for (const auto& kv : root) {
+    if (!kv.first.IsScalar()) throw ConfigError(where(file, kv.first.Mark()), "section", "expected a section name");
     const auto name = kv.first.as<std::string>();
     if (name == "extends") continue;
     GivenValues* section = section_of(config, name);
@@ -55,6 +65,7 @@ void load_into(const std::filesystem::path& file, ExperimentConfig& config, std:
     if (kv.second.IsNull()) continue;
     if (!kv.second.IsMap()) throw ConfigError(where(file, kv.second.Mark()), name, "expected a map of key: value");
     for (const auto& item : kv.second) {
+      if (!item.first.IsScalar()) throw ConfigError(where(file, item.first.Mark()), name, "expected a key name");
       const auto key = item.first.as<std::string>();
       if (!item.second.IsScalar())
         throw ConfigError(where(file, item.second.Mark()), name + "." + key, "expected a single value");
@@ -89,6 +100,13 @@ ExperimentConfig load_experiment_config(const std::filesystem::path& file) {
   config.file = file;
   std::set<std::filesystem::path> seen;
   load_into(file, config, seen);
+  return config;
+}
+
+ExperimentConfig parse_experiment_config(const std::string& text, const std::filesystem::path& source) {
+  ExperimentConfig config;
+  config.file = source;
+  load_text(text, source, config, nullptr);
   return config;
 }
 

@@ -7,6 +7,7 @@
 #include <set>
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include "neuroevo/errors.hpp"
 
@@ -49,6 +50,7 @@ void load_plugin(const std::filesystem::path& file, Registry& registry) {
     throw UsageError(fmt::format("plug-in {}: registration failed: {}", file.string(), e.what()));
   }
   registry.set_origin(previous);
+  spdlog::debug("loaded plug-in {}", canonical.string());
   loaded.insert(canonical);  // the library stays loaded: the registry now holds code from it
 }
 

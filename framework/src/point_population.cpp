@@ -46,8 +46,11 @@ nlohmann::json PointPopulation::to_json() const {
 PointPopulation PointPopulation::from_json(const nlohmann::json& j) {
   PointPopulation pop;
   pop.next_id_ = j.at("next_id").get<std::uint64_t>();
-  for (const auto& p : j.at("points"))
-    pop.points_.push_back({p.at("id").get<std::uint64_t>(), Point{p.at("values").get<std::vector<double>>()}});
+  for (const auto& p : j.at("points")) {
+    Point point{p.at("values").get<std::vector<double>>()};
+    if (point.values.empty()) throw std::invalid_argument("a point without values");
+    pop.points_.push_back({p.at("id").get<std::uint64_t>(), std::move(point)});
+  }
   return pop;
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include "neuroevo/algorithm.hpp"
 #include "neuroevo/config.hpp"
@@ -86,13 +87,17 @@ class SingleRun {
       bool finished = false;
       generation = restore(previous_ != nullptr ? run_identity(*previous_) : identity, changed, finished);
       if (finished && !changed) {
+        spdlog::info("{}: the run is already finished", dir_.string());
         summary = read_json(dir_ / "summary.json", "summary");
         return true;
       }
+      spdlog::info("{}: resuming at generation {}{}", dir_.string(), generation,
+                   changed ? " with the changed parameters" : "");
     } else {
       if (changed)
         throw UsageError(fmt::format("{}: --set with --resume needs a checkpoint to continue from", dir_.string()));
       algorithm_->initialize(ctx_);
+      if (resuming) std::filesystem::remove(dir_ / "generations.csv");  // killed before its first checkpoint
     }
     if (!resuming || changed) write_file_atomic(dir_ / "config.yaml", to_yaml(resolved_));
 
@@ -138,26 +143,32 @@ class SingleRun {
       if (cp.at("format") != kCheckpointFormat || cp.at("version") != kCheckpointVersion)
         throw UsageError(fmt::format("{}: not a neuroevo checkpoint of version {}", file.string(), kCheckpointVersion));
       if (cp.at("identity").get<std::string>() != identity)
-        throw UsageError(fmt::format("{}: the checkpoint was written by a different config than {}", file.string(),
-                                     (dir_ / "config.yaml").string()));
+        throw UsageError(fmt::format("{}: the checkpoint was written by a different config than the one it is "
+                                     "resumed with",
+                                     file.string()));
+      finished = cp.value("finished", false);
+      algorithm_->load_state(cp.at("algorithm"), ctx_);
+      evaluator_.load(cp.at("evaluator"));
       if (changed) {
         auto before = identity_json(*previous_), now = identity_json(resolved_);
         before.erase("algorithm_params");
         now.erase("algorithm_params");
-        if (before != now || !algorithm_->can_continue_from(previous_->algorithm))
+        if (before != now || !algorithm_->continue_from(previous_->algorithm))
           throw UsageError(
               fmt::format("{}: a resumed run cannot change these keys (algorithm '{}' accepts only "
                           "changes that continue the same run, such as more levels)",
                           dir_.string(), resolved_.algorithm_name));
       }
-      finished = cp.value("finished", false);
-      algorithm_->load_state(cp.at("algorithm"), ctx_);
-      evaluator_.load(cp.at("evaluator"));
       wall_before_ = cp.at("wall_seconds").get<double>();
       const int generation = cp.at("generation").get<int>();
       truncate_log(generation);
       return generation;
-    } catch (const nlohmann::json::exception& e) {
+    } catch (const UsageError& e) {
+      const std::string what = e.what();
+      throw UsageError(what.starts_with(file.string()) || what.starts_with(dir_.string())
+                           ? what
+                           : fmt::format("{}: corrupt checkpoint: {}", file.string(), what));
+    } catch (const std::exception& e) {
       throw UsageError(fmt::format("{}: corrupt checkpoint: {}", file.string(), e.what()));
     }
   }
@@ -205,14 +216,10 @@ class SingleRun {
   }
 
   void checkpoint(const std::string& identity, int generation, double wall, bool finished) {
-    nlohmann::json cp = {{"format", kCheckpointFormat},
-                         {"version", kCheckpointVersion},
-                         {"finished", finished},
-                         {"identity", identity},
-                         {"generation", generation},
-                         {"wall_seconds", wall},
-                         {"algorithm", algorithm_->save_state()},
-                         {"evaluator", evaluator_.save()}};
+    nlohmann::json cp = {
+        {"format", kCheckpointFormat}, {"version", kCheckpointVersion},         {"finished", finished},
+        {"identity", identity},        {"config", to_yaml(resolved_)},          {"generation", generation},
+        {"wall_seconds", wall},        {"algorithm", algorithm_->save_state()}, {"evaluator", evaluator_.save()}};
     write_file_atomic(dir_ / "checkpoint.json", cp.dump() + "\n");
   }
 
@@ -285,7 +292,14 @@ RunOutcome run_experiment(const RunOptions& options) {
     const auto cfg = *options.resume / "config.yaml";
     if (!std::filesystem::exists(cfg))
       throw UsageError(fmt::format("{}: not a run folder (there is no config.yaml)", options.resume->string()));
+    // The checkpoint carries the config it was written with (the source of truth; config.yaml is its readable
+    // copy, and may be newer by a moment when a continued run was stopped before its first new checkpoint).
     config = load_experiment_config(cfg);
+    if (const auto cp = *options.resume / "checkpoint.json"; std::filesystem::exists(cp)) {
+      const auto j = read_json(cp, "checkpoint");
+      if (j.is_object() && j.contains("config") && j.at("config").is_string())
+        config = parse_experiment_config(j.at("config").get<std::string>(), cp);
+    }
     config.experiment["output"] = GivenValue{options.resume->string(), "--resume"};
     if (!options.sets.empty()) {
       previous = config;
@@ -317,6 +331,9 @@ RunOutcome run_experiment(const RunOptions& options) {
                     out.string(), out.string()));
 
   const int runs = resolved.experiment.get_int32("runs");
+  if (runs > 1 && previous)
+    throw UsageError(fmt::format("--resume {} with --set: continue the runs one by one (--resume {}/run-000 ...)",
+                                 out.string(), out.string()));
   const auto base_seed = static_cast<std::uint64_t>(resolved.experiment.get_int("seed"));
   RunOutcome outcome;
   outcome.out_dir = out;

@@ -48,7 +48,8 @@ std::filesystem::path source_path(const std::string& relative) {
 }
 
 std::filesystem::path plugin_path(const std::string& name) {
-  return std::filesystem::path(NEUROEVO_TEST_PLUGIN_DIR) / (name + ".so");
+  const auto real = std::filesystem::path(NEUROEVO_PLUGIN_DIR) / (name + ".so");
+  return std::filesystem::exists(real) ? real : std::filesystem::path(NEUROEVO_TEST_PLUGIN_DIR) / (name + ".so");
 }
 
 TempDir::TempDir() {

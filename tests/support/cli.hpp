@@ -41,6 +41,7 @@ nlohmann::json read_json_file(const std::filesystem::path& file);
 nlohmann::json comparable_summary(const std::filesystem::path& dir);
 // Repository paths.
 std::filesystem::path source_path(const std::string& relative);
+// A plug-in library by name: the real plug-ins (build/plugins) or the test fixtures (build/test-plugins).
 std::filesystem::path plugin_path(const std::string& name);
 
 }  // namespace neuroevo::test

@@ -46,9 +46,10 @@ class Algorithm {
   virtual double champion_fitness() const = 0;
   virtual nlohmann::json save_state() const = 0;
   virtual void load_state(const nlohmann::json& state, RunContext& ctx) = 0;
-  // Whether a checkpoint written with the parameters `previous` can be continued with this algorithm's (different)
-  // parameters, e.g. more levels for a finished hierarchical run. Most algorithms allow no change.
-  virtual bool can_continue_from(const Params& /*previous*/) const { return false; }
+  // Called after load_state when the run continues with parameters other than `previous`, those the checkpoint was
+  // written with (e.g. more levels for a finished hierarchical run). Returns false to refuse the change; most
+  // algorithms allow none.
+  virtual bool continue_from(const Params& /*previous*/) { return false; }
   // Optional extra files (e.g. a policy-tree drawing) written next to champion.json.
   virtual void write_artifacts(const std::filesystem::path& /*out_dir*/) const {}
 };

@@ -21,6 +21,8 @@ struct ExperimentConfig {
 
 // Reads a config file and everything it extends. Throws UsageError/ConfigError.
 ExperimentConfig load_experiment_config(const std::filesystem::path& file);
+// Parses config text (no `extends`); `source` names it in messages.
+ExperimentConfig parse_experiment_config(const std::string& text, const std::filesystem::path& source);
 // Applies one `--set section.key=value` override.
 void apply_override(ExperimentConfig& config, const std::string& assignment);
 
