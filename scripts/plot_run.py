@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Pictures of one run folder: fitness.png (per-generation log), trajectory.png (the champion's swing-up) and
 test_set.png (which test starts the champion solves). Usage: scripts/plot_run.py RUN_DIR"""
 import csv

@@ -8,4 +8,5 @@ scripts/install-deps.sh --plots
 scripts/build.sh --target neuroevo
 out=results/quickstart-$(date +%Y%m%d-%H%M%S)
 build/bin/neuroevo run "$config" --out "$out" "$@"
-python3 scripts/plot_run.py "$out"
+py=/usr/bin/python3; [[ -x $py ]] || py=python3   # Debian's Python, where apt put matplotlib
+"$py" scripts/plot_run.py "$out"

@@ -16,4 +16,5 @@ for seed in $(seq "$first" "$last"); do
     build/bin/neuroevo run "$config" --seed "$seed" --out "$dir" --quiet "$@"
   fi
 done
-python3 scripts/summarize_runs.py "$out"/seed-*
+py=/usr/bin/python3; [[ -x $py ]] || py=python3
+"$py" scripts/summarize_runs.py "$out"/seed-*

@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """Markdown table of finished runs (one row per run folder) with the figures the paper reports.
 Usage: scripts/summarize_runs.py RUN_DIR..."""
 import json

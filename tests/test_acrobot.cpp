@@ -364,3 +364,30 @@ TEST(AcrobotSimulate, BadActionsAndStartsAreUsageErrors) {
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("/nonexistent/actions.txt: cannot open action file"), std::string::npos) << missing.err;
 }
+
+TEST(AcrobotSimulate, StoredEightyDecisionSwingUpStillReachesTheCaptureRegion) {
+  // A stored playthrough (OpenSpiel style): the action sequence of an SBB champion (seed 4 of the paper's swing-up
+  // config) that reaches the capture region from the hanging start in 80 decisions, 2 fewer than Boone's A*.
+  // Any change to the dynamics, integrator or capture region shows up here.
+  const auto r = test::run_cli({"simulate", "--task", "acrobot_swingup", "--start", "4.71238898038469", "--actions",
+                                test::source_path("tests/data/swingup_80_actions.txt").string()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string line, last;
+  int rows = -1, captured = 0;
+  while (std::getline(in, line)) {
+    ++rows;
+    last = line;
+    captured += line.ends_with(",1") ? 1 : 0;
+  }
+  EXPECT_EQ(rows, 80);
+  EXPECT_EQ(captured, 1);  // only the last decision is in the capture region
+  EXPECT_EQ(last.rfind("80,", 0), 0u);
+  EXPECT_TRUE(last.ends_with(",0.8666666666666667,1")) << last;  // G = (1 + 1 + 120/200) / 3
+  // Under the stricter velocity reading (both velocities small) the same sequence does not end there.
+  const auto strict = test::run_cli({"simulate", "--task", "acrobot_swingup", "--set", "velocity_rule=all", "--start",
+                                     "4.71238898038469", "--actions",
+                                     test::source_path("tests/data/swingup_80_actions.txt").string()});
+  ASSERT_EQ(strict.exit_code, 0) << strict.err;
+  EXPECT_FALSE(strict.out.ends_with(",1\n"));
+}
