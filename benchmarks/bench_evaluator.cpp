@@ -14,11 +14,13 @@ static void BM_EvaluatorThroughput(benchmark::State& state) {
   Rng rng(1);
   PointPopulation points(*task, 120, rng);
   std::vector<random_search::LinearPolicy> policies;
+  policies.reserve(16);
   for (int i = 0; i < 16; ++i) policies.push_back(random_search::LinearPolicy::sample(4, 3, 1.0, rng));
   std::uint64_t episodes = 0, decisions = 0, next_id = 1;
   Evaluator ev(*task, static_cast<int>(state.range(0)));
   for (auto _ : state) {
     std::vector<Candidate> c;
+    c.reserve(policies.size());
     for (const auto& p : policies) c.push_back({next_id++, &p});  // new ids: nothing is cached
     const auto before = ev.counts();
     benchmark::DoNotOptimize(ev.evaluate(c, points.points()));

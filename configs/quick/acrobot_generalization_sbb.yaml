@@ -1,6 +1,6 @@
-# A quick generalization run (about a minute).
+# A quick generalization run (about a minute: with p_pf = 0 nearly every outcome is a fresh episode).
 extends: ../paper/acrobot_generalization_sbb.yaml
 experiment:
   name: quick_generalization_sbb
 algorithm:
-  generations: 300
+  generations: 120

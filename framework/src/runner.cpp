@@ -1,11 +1,13 @@
 #include "neuroevo/runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <memory>
 #include <sstream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
 
 #include "neuroevo/algorithm.hpp"
@@ -275,7 +277,11 @@ void print_result(const nlohmann::json& s, const std::string& headline, const st
              s.at("generations").get<int>(), s.at("evaluations").get<std::uint64_t>(),
              s.at("episodes").get<std::uint64_t>(), s.at("wall_seconds").get<double>());
   if (!headline.empty()) fmt::print("{}\n", headline);
-  fmt::print("results in {}/ (summary.json, generations.csv, champion.json, config.yaml)\n", dir.string());
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.is_regular_file()) files.push_back(e.path().filename().string());
+  std::sort(files.begin(), files.end());
+  fmt::print("results in {}/: {}\n", dir.string(), fmt::join(files, ", "));
 }
 
 }  // namespace

@@ -27,7 +27,7 @@ class Policy;
 struct Point {
   std::vector<double> values;
   friend bool operator==(const Point&, const Point&) = default;
-  friend auto operator<=>(const Point&, const Point&) = default;
+  friend auto operator<=>(const Point&, const Point&) = default;  // NOLINT(modernize-use-nullptr): clang-tidy 14 bug
 };
 
 // What an episode amounted to: the task's outcome G(policy, point), whether it reached the task's goal, and the

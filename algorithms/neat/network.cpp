@@ -1,0 +1,89 @@
+#include "network.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace neuroevo::neat {
+
+double steepened_sigmoid(double x) { return 1.0 / (1.0 + std::exp(-4.924273 * x)); }
+
+Network::Network(const Genome& genome) {
+  std::map<int, int> index;  // node id → index
+  auto place = [&](NodeType type) {
+    for (const auto& n : genome.nodes())
+      if (n.type == type) {
+        index[n.id] = static_cast<int>(types_.size());
+        types_.push_back(type);
+      }
+  };
+  place(NodeType::Input);
+  place(NodeType::Bias);
+  place(NodeType::Output);
+  place(NodeType::Hidden);
+  for (const auto& n : genome.nodes()) {
+    if (n.type == NodeType::Input) ++inputs_;
+    if (n.type == NodeType::Output) output_index_.push_back(index.at(n.id));
+    if (n.type == NodeType::Bias) bias_index_ = index.at(n.id);
+  }
+  outputs_ = static_cast<int>(output_index_.size());
+  for (const auto& c : genome.connections())
+    if (c.enabled) links_.push_back({index.at(c.in), index.at(c.out), c.weight});
+}
+
+Network::State Network::new_state() const {
+  State s;
+  reset(s);
+  return s;
+}
+
+void Network::reset(State& s) const {
+  s.activation.assign(types_.size(), 0.0);
+  s.active.assign(types_.size(), 0);
+}
+
+bool Network::activate(State& s, std::span<const double> input, std::span<double> output) const {
+  const std::size_t n = types_.size();
+  for (int i = 0; i < inputs_; ++i) {
+    s.activation[static_cast<std::size_t>(i)] = input[static_cast<std::size_t>(i)];
+    s.active[static_cast<std::size_t>(i)] = 1;
+  }
+  if (bias_index_ >= 0) {
+    s.activation[static_cast<std::size_t>(bias_index_)] = 1.0;
+    s.active[static_cast<std::size_t>(bias_index_)] = 1;
+  }
+  std::vector<double> sum(n);
+  std::vector<std::uint8_t> reached(n);
+  auto outputs_off = [&] {
+    return std::any_of(output_index_.begin(), output_index_.end(),
+                       [&](int o) { return s.active[static_cast<std::size_t>(o)] == 0; });
+  };
+  bool ok = true;
+  int passes = 0;
+  do {
+    if (++passes > 20) {
+      ok = false;
+      break;
+    }
+    std::fill(sum.begin(), sum.end(), 0.0);
+    std::fill(reached.begin(), reached.end(), std::uint8_t{0});
+    for (const auto& l : links_) {
+      const auto from = static_cast<std::size_t>(l.from), to = static_cast<std::size_t>(l.to);
+      if (s.active[from] == 0) continue;
+      sum[to] += l.weight * s.activation[from];
+      reached[to] = 1;
+    }
+    for (std::size_t i = 0; i < n; ++i) {  // synchronous: all new activations from the previous ones
+      if (types_[i] == NodeType::Input || types_[i] == NodeType::Bias || reached[i] == 0) continue;
+      s.activation[i] = steepened_sigmoid(sum[i]);
+      s.active[i] = 1;
+    }
+  } while (outputs_off());
+  for (int k = 0; k < outputs_; ++k) {
+    const auto o = static_cast<std::size_t>(output_index_[static_cast<std::size_t>(k)]);
+    output[static_cast<std::size_t>(k)] = s.active[o] != 0 ? s.activation[o] : 0.0;
+  }
+  return ok;
+}
+
+}  // namespace neuroevo::neat

@@ -1,0 +1,51 @@
+#pragma once
+// The network a NEAT genome decodes into (SPEC §6): sensors (inputs and a bias fixed at 1), outputs and hidden
+// nodes joined by the enabled connections, steepened sigmoid 1/(1 + e^(−4.924273 x)), synchronous update.
+//
+// Activation follows NEAT 1.2.1's Network::activate: in one pass every non-sensor node sums weight × activation
+// over its incoming links from nodes that are already active (sensors always are) and then all of them take their
+// new activation at once. A decision runs one pass, and further passes only while some output has never been
+// activated (at most 20, NEAT's abort count). State persists across decisions, so recurrent links carry the
+// previous decision's activations; `reset` starts an episode.
+#include <span>
+#include <vector>
+
+#include "genome.hpp"
+
+namespace neuroevo::neat {
+
+double steepened_sigmoid(double x);
+
+class Network {
+ public:
+  explicit Network(const Genome& genome);
+
+  int inputs() const { return inputs_; }
+  int outputs() const { return outputs_; }
+  int size() const { return static_cast<int>(types_.size()); }
+
+  struct State {
+    std::vector<double> activation;
+    std::vector<std::uint8_t> active;  // has the node been activated in this episode
+  };
+  State new_state() const;
+  void reset(State& s) const;
+
+  // One decision: loads `input` (inputs() values), activates, writes outputs() values. Returns false when some
+  // output could not be reached within the abort count (it then reads 0).
+  bool activate(State& s, std::span<const double> input, std::span<double> output) const;
+
+ private:
+  struct Link {
+    int from, to;
+    double weight;
+  };
+  int inputs_ = 0;
+  int outputs_ = 0;
+  std::vector<NodeType> types_;      // node index → type; sensors first (inputs, then bias), then outputs, hidden
+  std::vector<int> output_index_;    // output k → node index
+  std::vector<Link> links_;          // enabled connections
+  int bias_index_ = -1;
+};
+
+}  // namespace neuroevo::neat
