@@ -41,7 +41,7 @@ neuroevo_test(test_plugin)
 neuroevo_test(test_linear_gp)
 neuroevo_test(test_sbb)
 neuroevo_test(test_neat_genome)
-target_link_libraries(test_neat_genome PRIVATE neuroevo::neat_genome)
+
 
 # The SDK as an outside plug-in author gets it: install it, build plugins/line_walk out of tree against the
 # installed package, and load the result into the installed neuroevo.

@@ -68,7 +68,7 @@ void load_text(const std::string& text, const std::filesystem::path& file, Exper
       if (!item.first.IsScalar()) throw ConfigError(where(file, item.first.Mark()), name, "expected a key name");
       const auto key = item.first.as<std::string>();
       if (!item.second.IsScalar())
-        throw ConfigError(where(file, item.second.Mark()), name + "." + key, "expected a single value");
+        throw ConfigError(where(file, item.second.Mark()), fmt::format("{}.{}", name, key), "expected a single value");
       (*section)[key] = GivenValue{item.second.Scalar(), where(file, item.first.Mark())};
     }
   }

@@ -132,7 +132,7 @@ ParamValue convert(const ParamSpec& spec, const GivenValue& given, std::string_v
     case ParamType::Int: {
       double d = 0;
       if (!parse_scalar(given.text, d) || !std::isfinite(d) || std::floor(d) != d ||
-          std::abs(d) > static_cast<double>(std::numeric_limits<std::int64_t>::max() / 2))
+          std::abs(d) > static_cast<double>(std::numeric_limits<std::int64_t>::max()) / 2.0)
         return fail("an integer");
       check_range(d);
       std::int64_t i = 0;
@@ -202,7 +202,7 @@ const std::string& Params::get_string(std::string_view key) const {
 
 nlohmann::json Params::to_json() const {
   nlohmann::json j = nlohmann::json::object();
-  for (const auto& [k, v] : values_) std::visit([&j, &k](const auto& x) { j[k] = x; }, v);
+  for (const auto& entry : values_) std::visit([&](const auto& x) { j[entry.first] = x; }, entry.second);
   return j;
 }
 

@@ -11,6 +11,7 @@ namespace {
 template <typename Map>
 std::string known_names(const Map& m) {
   std::vector<std::string> names;
+  names.reserve(m.size());
   for (const auto& [name, entry] : m) names.push_back(name);
   return names.empty() ? std::string("none") : fmt::format("{}", fmt::join(names, ", "));
 }

@@ -17,6 +17,7 @@ bool EpisodeBatch::any_active() const {
 
 std::vector<std::string> Task::observation_names() const {
   std::vector<std::string> names;
+  names.reserve(static_cast<std::size_t>(observation_size()));
   for (int i = 0; i < observation_size(); ++i) names.push_back(fmt::format("obs{}", i));
   return names;
 }

@@ -179,6 +179,7 @@ Point AcrobotTask::offspring_point(std::span<const Point> survivors, Rng& rng) c
 
 std::vector<Point> AcrobotTask::test_points() const {
   std::vector<Point> pts;
+  pts.reserve(static_cast<std::size_t>(s_.test_points));
   for (int k = 0; k < s_.test_points; ++k) pts.push_back(Point{{k * kTwoPi / s_.test_points}});
   return pts;
 }

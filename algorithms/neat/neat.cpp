@@ -1,0 +1,366 @@
+#include "neat.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <numeric>
+
+#include <fmt/format.h>
+
+#include "neuroevo/errors.hpp"
+#include "neuroevo/registry.hpp"
+
+namespace neuroevo::neat {
+
+ParamSchema schema() {
+  ParamSchema s;
+  s.add_int("generations", 100, 1, 100000000, "Generations to run (the paper's budget: 934 × 150 × 120 ≈ 16.8 M).")
+      .add_int("population", 150, 2, 100000, "Pop size (Table 3).")
+      .add_int("point_population", 120, 1, 100000, "P_size: points every genome is evaluated on (§4.3).")
+      .add_int("point_gap", 20, 0, 100000, "P_gap: points replaced per generation (§4.3).")
+      .add_double("survival_threshold", 0.2, 0.0, 1.0,
+                  "Survival thres.: fraction of a species that may breed (Table 3).")
+      .add_double("compatibility_threshold", 3.0, 0.0, 1000.0, "δ: speciation threshold (Table 3).")
+      .add_double("c1", 1.0, 0.0, 100.0, "Excess-gene coefficient of δ (Table 3).")
+      .add_double("c2", 1.0, 0.0, 100.0, "Disjoint-gene coefficient of δ (Table 3).")
+      .add_double("c3", 0.4, 0.0, 100.0, "Weight-difference coefficient of δ (Table 3).")
+      .add_double("weight_mutation_power", 2.5, 0.0, 100.0, "Weight mut. power (Table 3).")
+      .add_double("p_weights", 0.9, 0.0, 1.0, "p(wt. link): probability of mutating the weights (Table 3).")
+      .add_double("p_toggle", 0.01, 0.0, 1.0, "p(toggle): probability of toggling a gene's enable bit (Table 3).")
+      .add_double("p_reenable", 0.001, 0.0, 1.0, "p(gene reint.): probability of re-enabling a gene (Table 3).")
+      .add_double("p_add_node", 0.03, 0.0, 1.0, "p(add node) (Table 3).")
+      .add_double("p_add_link", 0.05, 0.0, 1.0, "p(add link) (Table 3).")
+      .add_double("p_recurrent_link", 0.1, 0.0, 1.0, "p(recur. link): an add-link mutation looks for a recurrent link.")
+      .add_double("p_mate_only", 0.2, 0.0, 1.0, "p(mate only): offspring of mating that skip mutation (Table 3).")
+      .add_double("p_mutate_only", 0.25, 0.0, 1.0, "p(mutate only): offspring made by mutation alone (Table 3).")
+      .add_double("p_interspecies", 0.001, 0.0, 1.0, "p(inter.spec.mate) (Table 3).")
+      .add_double("p_mate_multipoint", 0.6, 0.0, 1.0, "Mating by multipoint crossover; else averaging (NEAT 1.2.1).")
+      .add_int("dropoff_age", 15, 1, 1000000,
+               "Dropoff age: generations without improvement before a species is "
+               "penalised (Table 3).")
+      .add_int("new_link_tries", 20, 1, 10000, "New link tries (Table 3).");
+  return s;
+}
+
+Settings Settings::from(const Params& p) {
+  Settings s;
+  s.generations = p.get_int32("generations");
+  s.population = p.get_int32("population");
+  s.point_size = p.get_int32("point_population");
+  s.point_gap = p.get_int32("point_gap");
+  s.survival_threshold = p.get_double("survival_threshold");
+  s.compatibility_threshold = p.get_double("compatibility_threshold");
+  s.compatibility = {p.get_double("c1"), p.get_double("c2"), p.get_double("c3")};
+  s.mutation.weight_power = p.get_double("weight_mutation_power");
+  s.mutation.p_add_link_recurrent = p.get_double("p_recurrent_link");
+  s.mutation.new_link_tries = p.get_int32("new_link_tries");
+  s.p_weights = p.get_double("p_weights");
+  s.p_toggle = p.get_double("p_toggle");
+  s.p_reenable = p.get_double("p_reenable");
+  s.p_add_node = p.get_double("p_add_node");
+  s.p_add_link = p.get_double("p_add_link");
+  s.p_mate_only = p.get_double("p_mate_only");
+  s.p_mutate_only = p.get_double("p_mutate_only");
+  s.p_interspecies = p.get_double("p_interspecies");
+  s.p_mate_multipoint = p.get_double("p_mate_multipoint");
+  s.dropoff_age = p.get_int32("dropoff_age");
+  if (s.point_gap >= s.point_size && s.point_gap > 0)
+    throw UsageError(
+        fmt::format("neat: point_gap ({}) must be smaller than point_population ({})", s.point_gap, s.point_size));
+  return s;
+}
+
+int Neat::speciate(const Genome& g) {
+  for (const auto& sp : species_)
+    if (Genome::distance(g, sp.representative, s_.compatibility) < s_.compatibility_threshold) return sp.id;
+  species_.push_back({next_species_++, 0, 0, 0.0, g});
+  return species_.back().id;
+}
+
+void Neat::initialize(RunContext& ctx) {
+  if (ctx.task.observation_size() < 1 || ctx.task.num_actions() < 2)
+    throw UsageError("neat needs a task with at least one observation and two actions");
+  Rng rng = Rng::stream(ctx.seed, {tag("neat/initial")});
+  Rng point_rng = Rng::stream(ctx.seed, {tag("neat/points/initial")});
+  points_ = PointPopulation(ctx.task, s_.point_size, point_rng);
+  tracker_ = InnovationTracker(1, 1);
+  population_.clear();
+  species_.clear();
+  for (int i = 0; i < s_.population; ++i) {
+    // NEAT 1.2.1 starts every genome from the same fully connected starter with fresh random weights.
+    Genome g = Genome::minimal(ctx.task.observation_size(), ctx.task.num_actions(), tracker_, rng);
+    const int sp = speciate(g);
+    population_.push_back({next_id_++, std::make_shared<NeatPolicy>(std::move(g)), 0.0, sp});
+  }
+}
+
+void Neat::evaluate(RunContext& ctx) {
+  std::vector<Candidate> candidates;
+  candidates.reserve(population_.size());
+  for (const auto& o : population_) candidates.push_back({o.id, o.policy.get()});
+  const OutcomeTable table = ctx.evaluator.evaluate(candidates, points_.points());
+  for (std::size_t i = 0; i < population_.size(); ++i) {
+    double sum = 0.0;
+    for (std::size_t k = 0; k < table.num_points; ++k) sum += table.at(i, k).fitness;
+    population_[i].fitness = sum / static_cast<double>(std::max<std::size_t>(table.num_points, 1));
+  }
+  std::vector<std::uint64_t> live;
+  for (const auto& o : population_) live.push_back(o.id);
+  ctx.evaluator.retain(live, points_.points());
+}
+
+std::vector<int> Neat::allocate_offspring(int /*generation*/) {
+  // Explicit fitness sharing with the stagnation penalty (NEAT 1.2.1 Species::adjust_fitness), then each
+  // organism's share of the average, summed per species with the fractional parts carried over (count_offspring).
+  std::map<int, std::vector<std::size_t>> members;
+  for (std::size_t i = 0; i < population_.size(); ++i) members[population_[i].species].push_back(i);
+  std::vector<double> adjusted(population_.size(), 0.0);
+  for (const auto& sp : species_) {
+    auto it = members.find(sp.id);
+    if (it == members.end()) continue;
+    int age_debt = (sp.age - sp.age_of_last_improvement + 1) - s_.dropoff_age;
+    if (age_debt == 0) age_debt = 1;
+    for (auto i : it->second) {
+      double f = population_[i].fitness;
+      if (age_debt >= 1) f *= 0.01;
+      if (f < 0.0) f = 0.0001;
+      adjusted[i] = f / static_cast<double>(it->second.size());
+    }
+  }
+  const double total = std::accumulate(adjusted.begin(), adjusted.end(), 0.0);
+  const double average = total / static_cast<double>(population_.size());
+  std::vector<int> expected(species_.size(), 0);
+  double skim = 0.0;
+  for (std::size_t s = 0; s < species_.size(); ++s) {
+    auto it = members.find(species_[s].id);
+    if (it == members.end()) continue;
+    for (auto i : it->second) {
+      const double e = average > 0.0 ? adjusted[i] / average : 1.0;
+      const double whole = std::floor(e);
+      expected[s] += static_cast<int>(whole);
+      skim += e - whole;
+      if (skim > 1.0) {
+        const double carry = std::floor(skim);
+        expected[s] += static_cast<int>(carry);
+        skim -= carry;
+      }
+    }
+  }
+  int sum = std::accumulate(expected.begin(), expected.end(), 0);
+  if (sum < s_.population && !expected.empty()) {
+    // Lost precision: one more baby for the species expecting the most; if still short, it gets them all.
+    const auto best = static_cast<std::size_t>(std::max_element(expected.begin(), expected.end()) - expected.begin());
+    ++expected[best];
+    if (++sum < s_.population) {
+      std::fill(expected.begin(), expected.end(), 0);
+      expected[best] = s_.population;
+    }
+  }
+  // Population stagnation (NEAT 1.2.1): no new best for dropoff_age + 5 generations → only the two best species
+  // reproduce, half the population each.
+  if (highest_last_changed_ >= s_.dropoff_age + 5 && species_.size() >= 2) {
+    highest_last_changed_ = 0;
+    std::vector<std::size_t> order(species_.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    auto best_of = [&](std::size_t s) {
+      double b = 0.0;
+      for (auto i : members[species_[s].id]) b = std::max(b, population_[i].fitness);
+      return b;
+    };
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return best_of(a) > best_of(b); });
+    std::fill(expected.begin(), expected.end(), 0);
+    expected[order[0]] = s_.population / 2;
+    expected[order[1]] = s_.population - s_.population / 2;
+    species_[order[0]].age_of_last_improvement = species_[order[0]].age;
+    species_[order[1]].age_of_last_improvement = species_[order[1]].age;
+  }
+  return expected;
+}
+
+void Neat::mutate(Genome& g, Rng& rng) {
+  // NEAT 1.2.1 Species::reproduce: a structural mutation, or else the weight / enable mutations.
+  if (rng.bernoulli(s_.p_add_node)) {
+    g.mutate_add_node(tracker_, rng);
+  } else if (rng.bernoulli(s_.p_add_link)) {
+    g.mutate_add_link(s_.mutation, tracker_, rng);
+  } else {
+    if (rng.bernoulli(s_.p_weights)) g.mutate_weights(s_.mutation, rng);
+    if (rng.bernoulli(s_.p_toggle)) g.mutate_toggle_enable(rng);
+    if (rng.bernoulli(s_.p_reenable)) g.mutate_reenable();
+  }
+}
+
+void Neat::breed(const Task& /*task*/, int generation, Rng& rng) {
+  tracker_.new_generation();
+  // Species bookkeeping on the evaluated population: members best first, improvement ages, representatives.
+  std::map<int, std::vector<std::size_t>> members;
+  for (std::size_t i = 0; i < population_.size(); ++i) members[population_[i].species].push_back(i);
+  for (auto& [id, list] : members)
+    std::stable_sort(list.begin(), list.end(),
+                     [&](std::size_t a, std::size_t b) { return population_[a].fitness > population_[b].fitness; });
+  std::erase_if(species_, [&](const Species& sp) { return !members.contains(sp.id); });
+  for (auto& sp : species_) {
+    const auto& list = members[sp.id];
+    const double best = population_[list.front()].fitness;
+    if (best > sp.max_fitness_ever) {
+      sp.max_fitness_ever = best;
+      sp.age_of_last_improvement = sp.age;
+    }
+    sp.representative = population_[list.front()].genome();
+  }
+  const std::vector<int> expected = allocate_offspring(generation);
+
+  std::vector<Organism> next;
+  next.reserve(static_cast<std::size_t>(s_.population));
+  auto add = [&](Genome g) {
+    const int sp = speciate(g);
+    next.push_back({next_id_++, std::make_shared<NeatPolicy>(std::move(g)), 0.0, sp});
+  };
+  const std::vector<Species> old_species = species_;  // new species created while speciating do not breed now
+  for (std::size_t s = 0; s < old_species.size(); ++s) {
+    const auto& list = members[old_species[s].id];
+    const auto parents =
+        static_cast<std::size_t>(std::floor(s_.survival_threshold * static_cast<double>(list.size()) + 1.0));
+    const std::size_t pool = std::min(parents, list.size());
+    int babies = expected[s];
+    if (babies <= 0) continue;
+    if (babies > 5) {  // the champion of a big species goes on unchanged
+      add(population_[list.front()].genome());
+      --babies;
+    }
+    for (int b = 0; b < babies; ++b) {
+      const Organism& mom = population_[list[rng.below(pool)]];
+      if (pool == 1 || rng.bernoulli(s_.p_mutate_only)) {
+        Genome child = mom.genome();
+        mutate(child, rng);
+        add(std::move(child));
+        continue;
+      }
+      const Organism* dad = &population_[list[rng.below(pool)]];
+      if (rng.bernoulli(s_.p_interspecies) && old_species.size() > 1) {
+        const auto& other = members[old_species[rng.below(old_species.size())].id];
+        dad = &population_[other.front()];
+      }
+      // The fitter parent gives the disjoint and excess genes; on a tie the smaller genome counts as fitter.
+      const bool mom_fitter =
+          mom.fitness > dad->fitness ||
+          (mom.fitness == dad->fitness && mom.genome().connections().size() <= dad->genome().connections().size());
+      Genome child = rng.bernoulli(s_.p_mate_multipoint)
+                         ? Genome::crossover_multipoint(mom.genome(), dad->genome(), mom_fitter, rng)
+                         : Genome::crossover_average(mom.genome(), dad->genome(), mom_fitter, rng);
+      if (!rng.bernoulli(s_.p_mate_only) || dad == &mom ||
+          Genome::distance(mom.genome(), dad->genome(), s_.compatibility) == 0.0)
+        mutate(child, rng);
+      add(std::move(child));
+    }
+  }
+  population_ = std::move(next);
+  // Species without members are gone; the others grow older.
+  std::map<int, int> count;
+  for (const auto& o : population_) ++count[o.species];
+  std::erase_if(species_, [&](const Species& sp) { return !count.contains(sp.id); });
+  for (auto& sp : species_) ++sp.age;
+}
+
+GenerationReport Neat::run_generation(RunContext& ctx, int generation) {
+  const auto g = static_cast<std::uint64_t>(generation);
+  if (generation > 0) {
+    Rng rng = Rng::stream(ctx.seed, {tag("neat/breed"), g});
+    breed(ctx.task, generation, rng);
+    Rng point_rng = Rng::stream(ctx.seed, {tag("neat/points"), g});
+    points_.replace(ctx.task, s_.point_gap, point_rng);
+  }
+  evaluate(ctx);
+  std::size_t best = 0;
+  double mean = 0.0;
+  for (std::size_t i = 0; i < population_.size(); ++i) {
+    mean += population_[i].fitness / static_cast<double>(population_.size());
+    if (population_[i].fitness > population_[best].fitness) best = i;
+  }
+  champion_ = population_[best].policy;
+  champion_fitness_ = population_[best].fitness;
+  if (champion_fitness_ > highest_fitness_) {
+    highest_fitness_ = champion_fitness_;
+    highest_last_changed_ = 0;
+  } else {
+    ++highest_last_changed_;
+  }
+  double hidden = 0.0;
+  for (const auto& o : population_) hidden += o.genome().hidden();
+  return {champion_fitness_,
+          mean,
+          {{"species", static_cast<double>(species_.size())},
+           {"mean_hidden_nodes", hidden / static_cast<double>(population_.size())},
+           {"champion_hidden_nodes", static_cast<double>(champion_->genome().hidden())}}};
+}
+
+nlohmann::json Neat::save_state() const {
+  nlohmann::json pop = nlohmann::json::array(), species = nlohmann::json::array();
+  for (const auto& o : population_)
+    pop.push_back({{"id", o.id}, {"species", o.species}, {"fitness", o.fitness}, {"genome", o.genome().to_json()}});
+  for (const auto& sp : species_)
+    species.push_back({{"id", sp.id},
+                       {"age", sp.age},
+                       {"age_of_last_improvement", sp.age_of_last_improvement},
+                       {"max_fitness_ever", sp.max_fitness_ever},
+                       {"representative", sp.representative.to_json()}});
+  return {{"points", points_.to_json()},
+          {"population", pop},
+          {"species", species},
+          {"tracker", tracker_.to_json()},
+          {"next_id", next_id_},
+          {"next_species", next_species_},
+          {"highest_fitness", highest_fitness_},
+          {"highest_last_changed", highest_last_changed_},
+          {"champion", champion_ ? champion_->to_json() : nlohmann::json(nullptr)},
+          {"champion_fitness", champion_fitness_}};
+}
+
+void Neat::load_state(const nlohmann::json& state, RunContext& ctx) {
+  points_ = PointPopulation::from_json(state.at("points"));
+  tracker_ = InnovationTracker::from_json(state.at("tracker"));
+  next_id_ = state.at("next_id").get<std::uint64_t>();
+  next_species_ = state.at("next_species").get<int>();
+  highest_fitness_ = state.at("highest_fitness").get<double>();
+  highest_last_changed_ = state.at("highest_last_changed").get<int>();
+  champion_fitness_ = state.at("champion_fitness").get<double>();
+  species_.clear();
+  for (const auto& sp : state.at("species"))
+    species_.push_back({sp.at("id").get<int>(), sp.at("age").get<int>(), sp.at("age_of_last_improvement").get<int>(),
+                        sp.at("max_fitness_ever").get<double>(), Genome::from_json(sp.at("representative"))});
+  population_.clear();
+  for (const auto& o : state.at("population")) {
+    Genome g = Genome::from_json(o.at("genome"));
+    if (g.inputs() != ctx.task.observation_size() || g.outputs() != ctx.task.num_actions())
+      throw UsageError("neat checkpoint: a genome does not fit the task");
+    const int sp = o.at("species").get<int>();
+    if (std::none_of(species_.begin(), species_.end(), [&](const Species& s) { return s.id == sp; }))
+      throw UsageError(fmt::format("neat checkpoint: organism in unknown species {}", sp));
+    population_.push_back({o.at("id").get<std::uint64_t>(), std::make_shared<NeatPolicy>(std::move(g)),
+                           o.at("fitness").get<double>(), sp});
+  }
+  if (static_cast<int>(population_.size()) != s_.population) throw UsageError("neat checkpoint: wrong population size");
+  champion_.reset();
+  if (!state.at("champion").is_null()) {
+    auto p = NeatPolicy::from_json(state.at("champion"));
+    champion_ = std::shared_ptr<const NeatPolicy>(static_cast<NeatPolicy*>(p.release()));
+  }
+}
+
+void Neat::write_artifacts(const std::filesystem::path& out_dir) const {
+  if (champion_) std::ofstream(out_dir / "champion.dot") << champion_->genome().to_dot();
+}
+
+namespace {
+
+void register_neat(Registry& r) {
+  r.add_algorithm({"neat", "NEAT (Stanley & Miikkulainen), as the C++ distribution 1.2.1, Table 3 parameters", schema(),
+                   [](const Params& p) -> std::unique_ptr<Algorithm> { return std::make_unique<Neat>(p); }, ""});
+  r.add_policy_kind({"neat_genome", &NeatPolicy::from_json, ""});
+}
+
+}  // namespace
+}  // namespace neuroevo::neat
+
+NEUROEVO_REGISTER(neuroevo::neat::register_neat)

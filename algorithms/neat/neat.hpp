@@ -1,0 +1,91 @@
+#pragma once
+// NEAT (Stanley & Miikkulainen 2002) as in the C++ distribution 1.2.1, with the paper's Table 3 parameters and
+// the point population of SBB (SPEC §6): each genome's fitness is its mean outcome G over the current points (the
+// paper's Σ_k G divided by P_size, which changes no selection).
+//
+// One generation: breed the next population from the evaluated one (explicit fitness sharing, stagnation, survival
+// threshold, offspring allocation, champion copies, mutate-only and mating paths), speciate the offspring, replace
+// P_gap points, evaluate every genome on every point.
+#include <memory>
+#include <vector>
+
+#include "genome.hpp"
+#include "neat_policy.hpp"
+#include "neuroevo/algorithm.hpp"
+#include "neuroevo/params.hpp"
+#include "neuroevo/point_population.hpp"
+
+namespace neuroevo::neat {
+
+ParamSchema schema();
+
+struct Settings {
+  int generations = 100;
+  int population = 150;
+  int point_size = 120, point_gap = 20;
+  double survival_threshold = 0.2;
+  double compatibility_threshold = 3.0;
+  CompatibilitySettings compatibility;
+  MutationSettings mutation;
+  double p_weights = 0.9, p_toggle = 0.01, p_reenable = 0.001, p_add_node = 0.03, p_add_link = 0.05;
+  double p_mate_only = 0.2, p_mutate_only = 0.25, p_interspecies = 0.001, p_mate_multipoint = 0.6;
+  int dropoff_age = 15;
+  static Settings from(const Params& p);
+};
+
+struct Organism {
+  std::uint64_t id = 0;
+  std::shared_ptr<const NeatPolicy> policy;  // the genome and its network
+  double fitness = 0.0;
+  int species = 0;
+  const Genome& genome() const { return policy->genome(); }
+};
+
+struct Species {
+  int id = 0;
+  int age = 0;
+  int age_of_last_improvement = 0;
+  double max_fitness_ever = 0.0;
+  Genome representative;  // the best member of the last evaluated generation
+};
+
+class Neat final : public Algorithm {
+ public:
+  explicit Neat(const Params& p) : s_(Settings::from(p)) {}
+
+  void initialize(RunContext& ctx) override;
+  GenerationReport run_generation(RunContext& ctx, int generation) override;
+  int planned_generations() const override { return s_.generations; }
+  const Policy& champion() const override { return *champion_; }
+  double champion_fitness() const override { return champion_fitness_; }
+  nlohmann::json save_state() const override;
+  void load_state(const nlohmann::json& state, RunContext& ctx) override;
+  void write_artifacts(const std::filesystem::path& out_dir) const override;
+
+  const std::vector<Organism>& population() const { return population_; }
+  const std::vector<Species>& species() const { return species_; }
+
+  // Offspring per species for the evaluated population (NEAT 1.2.1 Population::epoch): sums to the population
+  // size. Exposed for tests.
+  std::vector<int> allocate_offspring(int generation);
+
+ private:
+  void breed(const Task& task, int generation, Rng& rng);
+  void mutate(Genome& g, Rng& rng);
+  int speciate(const Genome& g);
+  void evaluate(RunContext& ctx);
+
+  Settings s_;
+  PointPopulation points_;
+  std::vector<Organism> population_;
+  std::vector<Species> species_;
+  InnovationTracker tracker_{1, 1};
+  std::uint64_t next_id_ = 1;
+  int next_species_ = 1;
+  double highest_fitness_ = 0.0;
+  int highest_last_changed_ = 0;
+  std::shared_ptr<const NeatPolicy> champion_;
+  double champion_fitness_ = 0.0;
+};
+
+}  // namespace neuroevo::neat
