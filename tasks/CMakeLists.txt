@@ -1,1 +1,2 @@
 add_subdirectory(acrobot)
+add_subdirectory(xor)

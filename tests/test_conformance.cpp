@@ -37,6 +37,7 @@ Playthrough play(const Task& task, std::span<const Point> points, std::size_t fi
   auto batch = task.start(points);
   EXPECT_EQ(batch->lanes(), static_cast<int>(points.size()));
   std::vector<int> actions(points.size());
+  Observations outputs = Observations::Zero(static_cast<Eigen::Index>(points.size()), task.num_actions());
   while (batch->any_active()) {
     const auto& obs = batch->observations();
     EXPECT_EQ(obs.rows(), batch->lanes());
@@ -45,9 +46,13 @@ Playthrough play(const Task& task, std::span<const Point> points, std::size_t fi
     const Observations before = obs;
     for (std::size_t i = 0; i < actions.size(); ++i) {
       const std::size_t lane = i + first_lane, t = static_cast<std::size_t>(p.decisions);
-      actions[i] = static_cast<int>((lane * 7 + t * 3 + lane * t) % static_cast<std::size_t>(task.num_actions()));
+      const std::size_t pseudo = lane * 7 + t * 3 + lane * t;
+      actions[i] = static_cast<int>(pseudo % static_cast<std::size_t>(task.num_actions()));
+      for (int k = 0; k < task.num_actions(); ++k)
+        outputs(static_cast<Eigen::Index>(i), k) = static_cast<double>((pseudo + static_cast<std::size_t>(k)) % 11) / 10.0;
     }
-    batch->step(actions);
+    if (task.continuous_actions()) batch->step_continuous(outputs);
+    else batch->step(actions);
     ++p.decisions;
     for (int lane = 0; lane < batch->lanes(); ++lane) {
       if (was_active[static_cast<std::size_t>(lane)] == 0) {
@@ -91,8 +96,12 @@ TEST(Conformance, EveryTask) {
     for (const auto& spec : entry.schema.specs()) EXPECT_FALSE(spec.doc.empty()) << spec.key;
     const auto task = make(entry);
     ASSERT_GT(task->observation_size(), 0);
-    ASSERT_GT(task->num_actions(), 1);
-    EXPECT_EQ(task->action_values().size(), static_cast<std::size_t>(task->num_actions()));
+    if (task->continuous_actions()) {
+      ASSERT_GT(task->num_actions(), 0);
+    } else {
+      ASSERT_GT(task->num_actions(), 1);
+      EXPECT_EQ(task->action_values().size(), static_cast<std::size_t>(task->num_actions()));
+    }
     EXPECT_EQ(task->observation_names().size(), static_cast<std::size_t>(task->observation_size()));
     ASSERT_GT(task->max_steps(), 0);
 

@@ -39,7 +39,9 @@ ParamSchema schema() {
       .add_int("dropoff_age", 15, 1, 1000000,
                "Dropoff age: generations without improvement before a species is "
                "penalised (Table 3).")
-      .add_int("new_link_tries", 20, 1, 10000, "New link tries (Table 3).");
+      .add_int("new_link_tries", 20, 1, 10000, "New link tries (Table 3).")
+      .add_bool("stop_when_solved", false,
+                "Stop at the first genome that solves the task's success point; it becomes the champion.");
   return s;
 }
 
@@ -65,6 +67,7 @@ Settings Settings::from(const Params& p) {
   s.p_interspecies = p.get_double("p_interspecies");
   s.p_mate_multipoint = p.get_double("p_mate_multipoint");
   s.dropoff_age = p.get_int32("dropoff_age");
+  s.stop_when_solved = p.get_bool("stop_when_solved");
   if (s.point_gap >= s.point_size && s.point_gap > 0)
     throw UsageError(
         fmt::format("neat: point_gap ({}) must be smaller than point_population ({})", s.point_gap, s.point_size));
@@ -79,8 +82,8 @@ int Neat::speciate(const Genome& g) {
 }
 
 void Neat::initialize(RunContext& ctx) {
-  if (ctx.task.observation_size() < 1 || ctx.task.num_actions() < 2)
-    throw UsageError("neat needs a task with at least one observation and two actions");
+  if (ctx.task.observation_size() < 1 || ctx.task.num_actions() < (ctx.task.continuous_actions() ? 1 : 2))
+    throw UsageError("neat needs a task with at least one observation and two actions (or one continuous value)");
   Rng rng = Rng::stream(ctx.seed, {tag("neat/initial")});
   Rng point_rng = Rng::stream(ctx.seed, {tag("neat/points/initial")});
   points_ = PointPopulation(ctx.task, s_.point_size, point_rng);
@@ -95,7 +98,7 @@ void Neat::initialize(RunContext& ctx) {
   }
 }
 
-void Neat::evaluate(RunContext& ctx) {
+OutcomeTable Neat::evaluate(RunContext& ctx) {
   std::vector<Candidate> candidates;
   candidates.reserve(population_.size());
   for (const auto& o : population_) candidates.push_back({o.id, o.policy.get()});
@@ -108,6 +111,7 @@ void Neat::evaluate(RunContext& ctx) {
   std::vector<std::uint64_t> live;
   for (const auto& o : population_) live.push_back(o.id);
   ctx.evaluator.retain(live, points_.points());
+  return table;
 }
 
 std::vector<int> Neat::allocate_offspring(int /*generation*/) {
@@ -271,12 +275,23 @@ GenerationReport Neat::run_generation(RunContext& ctx, int generation) {
     Rng point_rng = Rng::stream(ctx.seed, {tag("neat/points"), g});
     points_.replace(ctx.task, s_.point_gap, point_rng);
   }
-  evaluate(ctx);
+  const OutcomeTable table = evaluate(ctx);
   std::size_t best = 0;
   double mean = 0.0;
   for (std::size_t i = 0; i < population_.size(); ++i) {
     mean += population_[i].fitness / static_cast<double>(population_.size());
     if (population_[i].fitness > population_[best].fitness) best = i;
+  }
+  if (s_.stop_when_solved) {
+    // The first genome (in population order) with a solved outcome on the success point.
+    const auto sp = ctx.task.success_point();
+    for (std::size_t i = 0; sp && i < population_.size() && !solved_; ++i)
+      for (std::size_t k = 0; k < table.num_points; ++k)
+        if (points_.points()[k].point == *sp && table.at(i, k).solved) {
+          best = i;
+          solved_ = true;
+          break;
+        }
   }
   champion_ = population_[best].policy;
   champion_fitness_ = population_[best].fitness;
@@ -314,7 +329,8 @@ nlohmann::json Neat::save_state() const {
           {"highest_fitness", highest_fitness_},
           {"highest_last_changed", highest_last_changed_},
           {"champion", champion_ ? champion_->to_json() : nlohmann::json(nullptr)},
-          {"champion_fitness", champion_fitness_}};
+          {"champion_fitness", champion_fitness_},
+          {"solved", solved_}};
 }
 
 void Neat::load_state(const nlohmann::json& state, RunContext& ctx) {
@@ -325,6 +341,7 @@ void Neat::load_state(const nlohmann::json& state, RunContext& ctx) {
   highest_fitness_ = state.at("highest_fitness").get<double>();
   highest_last_changed_ = state.at("highest_last_changed").get<int>();
   champion_fitness_ = state.at("champion_fitness").get<double>();
+  solved_ = state.at("solved").get<bool>();
   species_.clear();
   for (const auto& sp : state.at("species"))
     species_.push_back({sp.at("id").get<int>(), sp.at("age").get<int>(), sp.at("age_of_last_improvement").get<int>(),
@@ -346,6 +363,14 @@ void Neat::load_state(const nlohmann::json& state, RunContext& ctx) {
     auto p = NeatPolicy::from_json(state.at("champion"));
     champion_ = std::shared_ptr<const NeatPolicy>(static_cast<NeatPolicy*>(p.release()));
   }
+}
+
+nlohmann::json Neat::summary_fields() const {
+  int enabled = 0;
+  for (const auto& c : champion_->genome().connections()) enabled += c.enabled ? 1 : 0;
+  return {{"champion_hidden_nodes", champion_->genome().hidden()},
+          {"champion_enabled_connections", enabled},
+          {"species", species_.size()}};
 }
 
 void Neat::write_artifacts(const std::filesystem::path& out_dir) const {

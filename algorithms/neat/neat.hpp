@@ -30,6 +30,7 @@ struct Settings {
   double p_weights = 0.9, p_toggle = 0.01, p_reenable = 0.001, p_add_node = 0.03, p_add_link = 0.05;
   double p_mate_only = 0.2, p_mutate_only = 0.25, p_interspecies = 0.001, p_mate_multipoint = 0.6;
   int dropoff_age = 15;
+  bool stop_when_solved = false;
   static Settings from(const Params& p);
 };
 
@@ -61,6 +62,8 @@ class Neat final : public Algorithm {
   nlohmann::json save_state() const override;
   void load_state(const nlohmann::json& state, RunContext& ctx) override;
   void write_artifacts(const std::filesystem::path& out_dir) const override;
+  bool finished_early() const override { return solved_; }
+  nlohmann::json summary_fields() const override;
 
   const std::vector<Organism>& population() const { return population_; }
   const std::vector<Species>& species() const { return species_; }
@@ -73,7 +76,7 @@ class Neat final : public Algorithm {
   void breed(const Task& task, int generation, Rng& rng);
   void mutate(Genome& g, Rng& rng);
   int speciate(const Genome& g);
-  void evaluate(RunContext& ctx);
+  OutcomeTable evaluate(RunContext& ctx);
 
   Settings s_;
   PointPopulation points_;
@@ -86,6 +89,7 @@ class Neat final : public Algorithm {
   int highest_last_changed_ = 0;
   std::shared_ptr<const NeatPolicy> champion_;
   double champion_fitness_ = 0.0;
+  bool solved_ = false;  // stop_when_solved: a genome solved the task's success point
 };
 
 }  // namespace neuroevo::neat

@@ -26,6 +26,16 @@ class NeatController final : public Controller {
     }
   }
 
+  void act_continuous(const Observations& obs, std::span<const std::uint8_t> active, Observations& outputs) override {
+    for (Eigen::Index i = 0; i < obs.rows(); ++i) {
+      const auto lane = static_cast<std::size_t>(i);
+      if (active[lane] == 0) continue;
+      for (int j = 0; j < net_.inputs(); ++j) input_[static_cast<std::size_t>(j)] = obs(i, j);
+      net_.activate(states_[lane], input_, output_);
+      for (int k = 0; k < net_.outputs(); ++k) outputs(i, k) = output_[static_cast<std::size_t>(k)];
+    }
+  }
+
  private:
   const Network& net_;
   std::vector<Network::State> states_;
@@ -47,7 +57,7 @@ nlohmann::json NeatPolicy::to_json() const {
 
 std::unique_ptr<Policy> NeatPolicy::from_json(const nlohmann::json& j) {
   Genome g = Genome::from_json(j);
-  if (g.inputs() < 1 || g.outputs() < 2) throw UsageError("NEAT genome: needs at least one input and two outputs");
+  if (g.inputs() < 1 || g.outputs() < 1) throw UsageError("NEAT genome: needs at least one input and one output");
   return std::make_unique<NeatPolicy>(std::move(g));
 }
 

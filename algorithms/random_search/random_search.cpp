@@ -2,6 +2,7 @@
 
 #include <numeric>
 
+#include "neuroevo/errors.hpp"
 #include "neuroevo/registry.hpp"
 
 namespace neuroevo::random_search {
@@ -22,6 +23,8 @@ RandomSearch::RandomSearch(const Params& p)
       scale_(p.get_double("weight_scale")) {}
 
 void RandomSearch::initialize(RunContext& ctx) {
+  if (ctx.task.continuous_actions())
+    throw UsageError("random_search: linear policies choose discrete actions; this task needs continuous values");
   Rng rng = Rng::stream(ctx.seed, {tag("random_search/points")});
   points_ = PointPopulation(ctx.task, num_points_, rng);
   champion_.reset();

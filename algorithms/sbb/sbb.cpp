@@ -121,6 +121,8 @@ void Sbb::start_level(const Task& task, Rng& rng) {
 void Sbb::adopt_task(const Task& task) {
   observation_size_ = task.observation_size();
   num_actions_ = task.num_actions();
+  if (task.continuous_actions())
+    throw UsageError("sbb: symbionts choose discrete actions; this task needs continuous action values");
   if (observation_size_ < 1 || num_actions_ < 2)
     throw UsageError(
         fmt::format("sbb needs a task with at least one observation and two actions (this one has {} "

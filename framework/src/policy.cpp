@@ -1,6 +1,14 @@
 #include "neuroevo/policy.hpp"
 
+#include "neuroevo/errors.hpp"
+
 namespace neuroevo {
+
+void Controller::act_continuous(const Observations& /*obs*/, std::span<const std::uint8_t> /*active*/,
+                                Observations& /*outputs*/) {
+  throw UsageError("this policy chooses among discrete actions; the task needs continuous action values");
+}
+
 namespace {
 
 class StatelessController final : public Controller {

@@ -247,6 +247,8 @@ class SingleRun {
     }
     const nlohmann::json report = task_->report(champion, &dir_);
     for (const auto& [k, v] : report.items()) s[k] = v;
+    const nlohmann::json extra = algorithm_->summary_fields();
+    for (const auto& [k, v] : extra.items()) s[k] = v;
     write_json_atomic(dir_ / "summary.json", s);
     headline_ = task_->headline(report);
     return s;

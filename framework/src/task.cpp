@@ -10,6 +10,10 @@
 
 namespace neuroevo {
 
+void EpisodeBatch::step_continuous(const Observations& /*outputs*/) {
+  throw std::logic_error("this task has discrete actions: use step()");
+}
+
 bool EpisodeBatch::any_active() const {
   const auto a = active();
   return std::any_of(a.begin(), a.end(), [](std::uint8_t x) { return x != 0; });
@@ -59,9 +63,17 @@ std::vector<Outcome> run_episodes(const Task& task, const Policy& policy, std::s
     auto batch = task.start(chunk);
     auto controller = policy.controller(batch->lanes());
     actions.assign(chunk.size(), 0);
-    while (batch->any_active()) {
-      controller->act(batch->observations(), batch->active(), actions);
-      batch->step(actions);
+    if (task.continuous_actions()) {
+      Observations outputs = Observations::Zero(static_cast<Eigen::Index>(chunk.size()), task.num_actions());
+      while (batch->any_active()) {
+        controller->act_continuous(batch->observations(), batch->active(), outputs);
+        batch->step_continuous(outputs);
+      }
+    } else {
+      while (batch->any_active()) {
+        controller->act(batch->observations(), batch->active(), actions);
+        batch->step(actions);
+      }
     }
     for (int lane = 0; lane < batch->lanes(); ++lane) outcomes.push_back(batch->outcome(lane));
   }

@@ -50,6 +50,8 @@ class Algorithm {
   // written with (e.g. more levels for a finished hierarchical run). Returns false to refuse the change; most
   // algorithms allow none.
   virtual bool continue_from(const Params& /*previous*/) { return false; }
+  // Extra fields for summary.json (e.g. the champion's size).
+  virtual nlohmann::json summary_fields() const { return nlohmann::json::object(); }
   // Optional extra files (e.g. a policy-tree drawing) written next to champion.json.
   virtual void write_artifacts(const std::filesystem::path& /*out_dir*/) const {}
 };

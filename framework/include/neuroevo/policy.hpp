@@ -18,6 +18,9 @@ class Controller {
   virtual ~Controller() = default;
   // Chooses actions[i] for every lane i with active[i] != 0; other entries are left unspecified.
   virtual void act(const Observations& obs, std::span<const std::uint8_t> active, std::span<int> actions) = 0;
+  // For continuous-action tasks: fills the rows of active lanes of `outputs` (lanes × num_actions) with values in
+  // [0, 1]. Policies that only choose among discrete actions throw UsageError.
+  virtual void act_continuous(const Observations& obs, std::span<const std::uint8_t> active, Observations& outputs);
 };
 
 class Policy {

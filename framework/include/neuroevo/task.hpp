@@ -53,6 +53,9 @@ class EpisodeBatch {
   bool any_active() const;
   // Advances every active lane by one decision; actions[i] in [0, num_actions) is read for active lanes only.
   virtual void step(std::span<const int> actions) = 0;
+  // For tasks with continuous actions (Task::continuous_actions): outputs is lanes × num_actions, each value in
+  // [0, 1] (a network's output activations); rows of inactive lanes are ignored.
+  virtual void step_continuous(const Observations& outputs);
   // Reward of the last decision of a lane.
   virtual double last_reward(int lane) const = 0;
   virtual Outcome outcome(int lane) const = 0;
@@ -67,7 +70,11 @@ class Task {
 
   virtual int observation_size() const = 0;
   virtual std::vector<std::string> observation_names() const;
+  // Discrete tasks: the number of actions. Continuous tasks: the number of action values per decision.
   virtual int num_actions() const = 0;
+  // True when the task takes num_actions() real values in [0, 1] per decision (EpisodeBatch::step_continuous)
+  // instead of one discrete action; such tasks need policies that produce values (Controller::act_continuous).
+  virtual bool continuous_actions() const { return false; }
   // What each discrete action means to a user (e.g. the torque -1, 0, +1); action files name actions by these values.
   virtual std::vector<double> action_values() const = 0;
   // Every episode ends after at most this many decisions.

@@ -1,0 +1,1 @@
+neuroevo_add_builtin(neuroevo_task_xor SOURCES xor_task.cpp)

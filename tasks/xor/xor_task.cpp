@@ -1,0 +1,108 @@
+// xor: the classic NEAT sanity task (Stanley & Miikkulainen 2002, §4.1). One episode presents the four patterns
+// (0,0) (0,1) (1,0) (1,1); the network's single output is read for each, and the outcome is NEAT's fitness
+// (4 − Σ|target − output|)², 16 at best. Solved when every output is on the right side of 0.5.
+//
+// NEAT 1.2.1 relaxes the network to its depth before reading an output; here each pattern is held for `hold`
+// decisions (one synchronous pass each) and the output of the last one counts, which is the same for every network
+// not deeper than `hold`.
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "neuroevo/registry.hpp"
+
+namespace neuroevo::xor_task {
+namespace {
+
+constexpr std::array<std::array<double, 2>, 4> kPatterns{{{0, 0}, {0, 1}, {1, 0}, {1, 1}}};
+constexpr std::array<double, 4> kTargets{0, 1, 1, 0};
+
+class XorBatch final : public EpisodeBatch {
+ public:
+  XorBatch(int hold, std::size_t lanes)
+      : hold_(hold), obs_(static_cast<Eigen::Index>(lanes), 2), active_(lanes, 1), steps_(lanes, 0),
+        error_(lanes, 0.0), correct_(lanes, 0), last_(lanes, 0.0) {
+    for (std::size_t i = 0; i < lanes; ++i) show(i);
+  }
+
+  int lanes() const override { return static_cast<int>(active_.size()); }
+  const Observations& observations() const override { return obs_; }
+  std::span<const std::uint8_t> active() const override { return active_; }
+  void step(std::span<const int> /*actions*/) override {
+    throw std::logic_error("xor takes continuous outputs (step_continuous)");
+  }
+
+  void step_continuous(const Observations& outputs) override {
+    for (std::size_t i = 0; i < active_.size(); ++i) {
+      if (active_[i] == 0) continue;
+      const int t = steps_[i]++;
+      last_[i] = 0.0;
+      if ((t + 1) % hold_ == 0) {  // the last decision of a pattern: its output counts
+        const auto k = static_cast<std::size_t>(t / hold_);
+        const double out = outputs(static_cast<Eigen::Index>(i), 0);
+        const double err = std::abs(kTargets[k] - out);
+        error_[i] += err;
+        correct_[i] += (out >= 0.5) == (kTargets[k] == 1.0) ? 1 : 0;
+        last_[i] = 1.0 - err;
+      }
+      if (steps_[i] == 4 * hold_) active_[i] = 0;
+      else show(i);
+    }
+  }
+
+  double last_reward(int lane) const override { return last_[static_cast<std::size_t>(lane)]; }
+  Outcome outcome(int lane) const override {
+    const auto i = static_cast<std::size_t>(lane);
+    const double f = active_[i] == 0 ? (4.0 - error_[i]) * (4.0 - error_[i]) : 0.0;
+    return {f, active_[i] == 0 && correct_[i] == 4, steps_[i]};
+  }
+
+ private:
+  void show(std::size_t i) {
+    const auto& p = kPatterns[static_cast<std::size_t>(std::min(steps_[i] / hold_, 3))];
+    obs_(static_cast<Eigen::Index>(i), 0) = p[0];
+    obs_(static_cast<Eigen::Index>(i), 1) = p[1];
+  }
+  int hold_;
+  Observations obs_;
+  std::vector<std::uint8_t> active_;
+  std::vector<int> steps_;
+  std::vector<double> error_;
+  std::vector<int> correct_;
+  std::vector<double> last_;
+};
+
+class XorTask final : public Task {
+ public:
+  explicit XorTask(int hold) : hold_(hold) {}
+  int observation_size() const override { return 2; }
+  std::vector<std::string> observation_names() const override { return {"x1", "x2"}; }
+  int num_actions() const override { return 1; }
+  bool continuous_actions() const override { return true; }
+  std::vector<double> action_values() const override { return {}; }
+  int max_steps() const override { return 4 * hold_; }
+  double max_reward() const override { return 16.0; }
+  std::unique_ptr<EpisodeBatch> start(std::span<const Point> points) const override {
+    return std::make_unique<XorBatch>(hold_, points.size());
+  }
+  Point initial_point(Rng& /*rng*/) const override { return Point{{0.0}}; }
+  Point offspring_point(std::span<const Point> /*survivors*/, Rng& /*rng*/) const override { return Point{{0.0}}; }
+  std::vector<Point> test_points() const override { return {Point{{0.0}}}; }
+  std::optional<Point> success_point() const override { return Point{{0.0}}; }
+
+ private:
+  int hold_;
+};
+
+void register_xor(Registry& r) {
+  ParamSchema s;
+  s.add_int("hold", 10, 1, 1000, "Decisions each pattern is shown; the last one's output counts (NEAT relaxes).");
+  r.add_task({"xor", "XOR, NEAT's sanity task: fitness (4 − Σ|error|)², solved when all four are right", s,
+              [](const Params& p) -> std::unique_ptr<Task> { return std::make_unique<XorTask>(p.get_int32("hold")); },
+              ""});
+}
+
+}  // namespace
+}  // namespace neuroevo::xor_task
+
+NEUROEVO_REGISTER(neuroevo::xor_task::register_xor)
