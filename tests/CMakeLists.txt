@@ -41,6 +41,7 @@ neuroevo_test(test_plugin)
 neuroevo_test(test_linear_gp)
 neuroevo_test(test_sbb)
 neuroevo_test(test_neat_genome)
+neuroevo_test(test_neat)
 
 
 # The SDK as an outside plug-in author gets it: install it, build plugins/line_walk out of tree against the

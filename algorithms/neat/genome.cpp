@@ -53,9 +53,13 @@ InnovationTracker InnovationTracker::from_json(const nlohmann::json& j) {
 
 namespace {
 
-double pos_neg(Rng& rng) { return rng.bernoulli(0.5) ? 1.0 : -1.0; }
+double pos_neg(Rng& rng) {
+  return rng.bernoulli(0.5) ? 1.0 : -1.0;
+}
 
-bool is_sensor(NodeType t) { return t == NodeType::Input || t == NodeType::Bias; }
+bool is_sensor(NodeType t) {
+  return t == NodeType::Input || t == NodeType::Bias;
+}
 
 }  // namespace
 
@@ -74,13 +78,16 @@ Genome Genome::minimal(int inputs, int outputs, InnovationTracker& tracker, Rng&
 }
 
 int Genome::inputs() const {
-  return static_cast<int>(std::count_if(nodes_.begin(), nodes_.end(), [](const NodeGene& n) { return n.type == NodeType::Input; }));
+  return static_cast<int>(
+      std::count_if(nodes_.begin(), nodes_.end(), [](const NodeGene& n) { return n.type == NodeType::Input; }));
 }
 int Genome::outputs() const {
-  return static_cast<int>(std::count_if(nodes_.begin(), nodes_.end(), [](const NodeGene& n) { return n.type == NodeType::Output; }));
+  return static_cast<int>(
+      std::count_if(nodes_.begin(), nodes_.end(), [](const NodeGene& n) { return n.type == NodeType::Output; }));
 }
 int Genome::hidden() const {
-  return static_cast<int>(std::count_if(nodes_.begin(), nodes_.end(), [](const NodeGene& n) { return n.type == NodeType::Hidden; }));
+  return static_cast<int>(
+      std::count_if(nodes_.begin(), nodes_.end(), [](const NodeGene& n) { return n.type == NodeType::Hidden; }));
 }
 
 const NodeGene* Genome::node(int id) const {
@@ -116,8 +123,10 @@ void Genome::mutate_weights(const MutationSettings& s, Rng& rng) {
     }
     const double delta = pos_neg(rng) * rng.uniform() * s.weight_power;
     const double choice = rng.uniform();
-    if (choice > gauss_point) c.weight += delta;
-    else if (choice > cold_gauss_point) c.weight = delta;
+    if (choice > gauss_point)
+      c.weight += delta;
+    else if (choice > cold_gauss_point)
+      c.weight = delta;
     c.weight = std::clamp(c.weight, -s.max_weight, s.max_weight);
     index += 1.0;
   }
@@ -204,9 +213,8 @@ bool Genome::mutate_toggle_enable(Rng& rng) {
     return true;
   }
   // Disable only if the source keeps another enabled way out (NEAT 1.2.1), so no node is cut off.
-  const bool other = std::any_of(connections_.begin(), connections_.end(), [&](const ConnectionGene& o) {
-    return &o != &c && o.in == c.in && o.enabled;
-  });
+  const bool other = std::any_of(connections_.begin(), connections_.end(),
+                                 [&](const ConnectionGene& o) { return &o != &c && o.in == c.in && o.enabled; });
   if (other) c.enabled = false;
   return other;
 }
@@ -326,11 +334,13 @@ Genome Genome::from_genes(std::vector<NodeGene> nodes, std::vector<ConnectionGen
   g.nodes_ = std::move(nodes);
   std::sort(g.nodes_.begin(), g.nodes_.end(), [](const NodeGene& x, const NodeGene& y) { return x.id < y.id; });
   for (std::size_t i = 1; i < g.nodes_.size(); ++i)
-    if (g.nodes_[i].id == g.nodes_[i - 1].id) throw UsageError(fmt::format("NEAT genome: node {} twice", g.nodes_[i].id));
+    if (g.nodes_[i].id == g.nodes_[i - 1].id)
+      throw UsageError(fmt::format("NEAT genome: node {} twice", g.nodes_[i].id));
   for (const auto& c : connections) {
     const NodeGene* to = g.node(c.out);
     if (g.node(c.in) == nullptr || to == nullptr || is_sensor(to->type) || !std::isfinite(c.weight))
-      throw UsageError(fmt::format("NEAT genome: connection {} → {} joins unknown nodes or feeds a sensor", c.in, c.out));
+      throw UsageError(
+          fmt::format("NEAT genome: connection {} → {} joins unknown nodes or feeds a sensor", c.in, c.out));
     g.add_connection(c);
   }
   return g;
@@ -355,7 +365,10 @@ std::string Genome::to_dot() const {
   dot << "digraph genome {\n  rankdir=BT;\n  node [fontname=\"Helvetica\"];\n";
   for (const auto& n : nodes_) {
     const char* shape = n.type == NodeType::Hidden ? "circle" : (n.type == NodeType::Output ? "doublecircle" : "box");
-    const char* kind = n.type == NodeType::Input ? "in" : n.type == NodeType::Bias ? "bias" : n.type == NodeType::Output ? "out" : "h";
+    const char* kind = n.type == NodeType::Input    ? "in"
+                       : n.type == NodeType::Bias   ? "bias"
+                       : n.type == NodeType::Output ? "out"
+                                                    : "h";
     dot << fmt::format("  n{} [shape={}, label=\"{} {}\"];\n", n.id, shape, kind, n.id);
   }
   for (const auto& c : connections_)

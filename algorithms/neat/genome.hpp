@@ -57,10 +57,10 @@ class InnovationTracker {
 };
 
 struct MutationSettings {
-  double weight_power = 2.5;       // weight mut. power (Table 3)
+  double weight_power = 2.5;          // weight mut. power (Table 3)
   double p_add_link_recurrent = 0.1;  // p(recur. link): an add-link attempt looks for a recurrent link
   int new_link_tries = 20;
-  double max_weight = 8.0;         // NEAT 1.2.1 clamps weights to ±8
+  double max_weight = 8.0;  // NEAT 1.2.1 clamps weights to ±8
 };
 
 struct CompatibilitySettings {

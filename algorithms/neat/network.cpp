@@ -6,7 +6,9 @@
 
 namespace neuroevo::neat {
 
-double steepened_sigmoid(double x) { return 1.0 / (1.0 + std::exp(-4.924273 * x)); }
+double steepened_sigmoid(double x) {
+  return 1.0 / (1.0 + std::exp(-4.924273 * x));
+}
 
 Network::Network(const Genome& genome) {
   std::map<int, int> index;  // node id → index

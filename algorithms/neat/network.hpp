@@ -42,9 +42,9 @@ class Network {
   };
   int inputs_ = 0;
   int outputs_ = 0;
-  std::vector<NodeType> types_;      // node index → type; sensors first (inputs, then bias), then outputs, hidden
-  std::vector<int> output_index_;    // output k → node index
-  std::vector<Link> links_;          // enabled connections
+  std::vector<NodeType> types_;    // node index → type; sensors first (inputs, then bias), then outputs, hidden
+  std::vector<int> output_index_;  // output k → node index
+  std::vector<Link> links_;        // enabled connections
   int bias_index_ = -1;
 };
 

@@ -20,8 +20,13 @@ constexpr std::array<double, 4> kTargets{0, 1, 1, 0};
 class XorBatch final : public EpisodeBatch {
  public:
   XorBatch(int hold, std::size_t lanes)
-      : hold_(hold), obs_(static_cast<Eigen::Index>(lanes), 2), active_(lanes, 1), steps_(lanes, 0),
-        error_(lanes, 0.0), correct_(lanes, 0), last_(lanes, 0.0) {
+      : hold_(hold),
+        obs_(static_cast<Eigen::Index>(lanes), 2),
+        active_(lanes, 1),
+        steps_(lanes, 0),
+        error_(lanes, 0.0),
+        correct_(lanes, 0),
+        last_(lanes, 0.0) {
     for (std::size_t i = 0; i < lanes; ++i) show(i);
   }
 
@@ -45,8 +50,10 @@ class XorBatch final : public EpisodeBatch {
         correct_[i] += (out >= 0.5) == (kTargets[k] == 1.0) ? 1 : 0;
         last_[i] = 1.0 - err;
       }
-      if (steps_[i] == 4 * hold_) active_[i] = 0;
-      else show(i);
+      if (steps_[i] == 4 * hold_)
+        active_[i] = 0;
+      else
+        show(i);
     }
   }
 

@@ -1,0 +1,110 @@
+// The NEAT algorithm (SPEC §6): exact population size, offspring allocation, speciation, evaluation counts, the
+// XOR task, and a hand-built XOR network.
+#include <gtest/gtest.h>
+
+#include <numeric>
+
+#include "neat.hpp"
+#include "neuroevo/errors.hpp"
+#include "neuroevo/registry.hpp"
+
+using namespace neuroevo;
+using namespace neuroevo::neat;
+
+namespace {
+
+std::unique_ptr<Task> make_task(const std::string& name, const GivenValues& given = {}) {
+  const auto& e = Registry::global().task(name);
+  return e.create(e.schema.resolve(given, name));
+}
+
+Params neat_params(const GivenValues& given) {
+  return Registry::global().algorithm("neat").schema.resolve(given, "neat");
+}
+
+}  // namespace
+
+TEST(Neat, PopulationSizeSpeciesAndCountsHoldEveryGeneration) {
+  const auto task = make_task("acrobot_swingup", {{"max_steps", {"30", "t"}}});
+  Evaluator ev(*task, 2);
+  RunContext ctx{*task, ev, 21};
+  Neat neat(neat_params({{"point_population", {"20", "t"}},
+                         {"point_gap", {"4", "t"}},
+                         {"compatibility_threshold", {"1.0", "t"}}}));  // a low δ: many species
+  neat.initialize(ctx);
+  std::size_t most_species = 0;
+  for (int g = 0; g < 12; ++g) {
+    const auto before = ev.counts().evaluations;
+    neat.run_generation(ctx, g);
+    ASSERT_EQ(neat.population().size(), 150u);
+    // every genome is new each generation: 150 × 20 outcomes
+    ASSERT_EQ(ev.counts().evaluations - before, 150u * 20u);
+    // every organism is within δ of its species' representative, and every species has members
+    std::map<int, int> members;
+    for (const auto& o : neat.population()) {
+      ++members[o.species];
+      const auto sp = std::find_if(neat.species().begin(), neat.species().end(),
+                                   [&](const Species& s) { return s.id == o.species; });
+      ASSERT_NE(sp, neat.species().end());
+      ASSERT_LT(Genome::distance(o.genome(), sp->representative, {}), 1.0);
+    }
+    ASSERT_EQ(members.size(), neat.species().size());
+    most_species = std::max(most_species, neat.species().size());
+    const auto offspring = neat.allocate_offspring(g + 1);
+    ASSERT_EQ(std::accumulate(offspring.begin(), offspring.end(), 0), 150);
+  }
+  EXPECT_GT(most_species, 3u);
+}
+
+TEST(Neat, XorIsSolvedAndTheSolverIsTheChampion) {
+  const auto task = make_task("xor");
+  Evaluator ev(*task, 1);
+  RunContext ctx{*task, ev, 3};
+  Neat neat(neat_params({{"point_population", {"1", "t"}},
+                         {"point_gap", {"0", "t"}},
+                         {"stop_when_solved", {"true", "t"}},
+                         {"generations", {"100", "t"}}}));
+  neat.initialize(ctx);
+  int g = 0;
+  while (!neat.finished_early() && g < 100) neat.run_generation(ctx, g++);
+  ASSERT_TRUE(neat.finished_early()) << "XOR not solved in 100 generations";
+  const std::vector<Point> one{{{0.0}}};
+  const Outcome o = run_episodes(*task, neat.champion(), one).front();
+  EXPECT_TRUE(o.solved);
+  EXPECT_GT(o.fitness, 9.0);  // all four on the right side of 0.5: Σ|error| < 2 → (4 − Σ)² > 4; typically far more
+  EXPECT_GE(static_cast<const NeatPolicy&>(neat.champion()).genome().hidden(), 1);  // XOR needs a hidden node
+  EXPECT_EQ(ev.counts().evaluations, static_cast<std::uint64_t>(150 * g));
+  ASSERT_TRUE(ev.counts().evaluations_to_solve.has_value());
+  EXPECT_GT(*ev.counts().evaluations_to_solve, 150u * static_cast<std::uint64_t>(g - 1));
+}
+
+TEST(XorTask, AHandBuiltNetworkScoresByHand) {
+  // h = σ(4·x1 + 4·x2 − 2) (an OR), out = σ(−4·x1 − 4·x2 + 8·h − 2): with the steepened σ a clean XOR.
+  const Genome g = Genome::from_genes(
+      {{1, NodeType::Input}, {2, NodeType::Input}, {3, NodeType::Bias}, {4, NodeType::Output}, {5, NodeType::Hidden}},
+      {{1, 5, 4.0, true, false, 1},
+       {2, 5, 4.0, true, false, 2},
+       {3, 5, -2.0, true, false, 3},
+       {1, 4, -4.0, true, false, 4},
+       {2, 4, -4.0, true, false, 5},
+       {5, 4, 8.0, true, false, 6},
+       {3, 4, -2.0, true, false, 7}});
+  const NeatPolicy policy(g);
+  const auto task = make_task("xor");
+  const std::vector<Point> one{{{0.0}}};
+  const Outcome o = run_episodes(*task, policy, one).front();
+  EXPECT_TRUE(o.solved);
+  EXPECT_EQ(o.steps, 40);
+  // By hand, for the relaxed (feed-forward) network: out(x) = σ(−4x1 − 4x2 + 8·σ(4x1 + 4x2 − 2) − 2).
+  auto out = [](double a, double b) {
+    return steepened_sigmoid(-4 * a - 4 * b + 8 * steepened_sigmoid(4 * a + 4 * b - 2) - 2);
+  };
+  const double err = out(0, 0) + (1 - out(0, 1)) + (1 - out(1, 0)) + out(1, 1);
+  EXPECT_NEAR(o.fitness, (4 - err) * (4 - err), 1e-9);
+  // A policy of discrete actions cannot play a continuous task.
+  const auto& sbb = Registry::global().algorithm("sbb");
+  Evaluator ev(*task, 1);
+  RunContext ctx{*task, ev, 1};
+  auto algorithm = sbb.create(sbb.schema.defaults());
+  EXPECT_THROW(algorithm->initialize(ctx), UsageError);
+}
