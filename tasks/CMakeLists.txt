@@ -1,2 +1,3 @@
 add_subdirectory(acrobot)
 add_subdirectory(xor)
+add_subdirectory(double_pole)

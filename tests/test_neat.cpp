@@ -2,8 +2,10 @@
 // XOR task, and a hand-built XOR network.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numeric>
 
+#include "double_pole.hpp"
 #include "neat.hpp"
 #include "neuroevo/errors.hpp"
 #include "neuroevo/registry.hpp"
@@ -107,4 +109,58 @@ TEST(XorTask, AHandBuiltNetworkScoresByHand) {
   RunContext ctx{*task, ev, 1};
   auto algorithm = sbb.create(sbb.schema.defaults());
   EXPECT_THROW(algorithm->initialize(ctx), UsageError);
+}
+
+TEST(DoublePole, PhysicsEquilibriumSymmetryAndFailure) {
+  using namespace neuroevo::double_pole;
+  const Physics p;
+  // Upright at rest with no force (output 0.5) stays exactly there.
+  const State rest{0, 0, 0, 0, 0, 0};
+  EXPECT_EQ(decide(p, rest, 0.5), rest);
+  // Mirror symmetry: the mirrored start with the mirrored force gives the mirrored trajectory.
+  State a{0.1, 0.2, 0.05, -0.1, 0.02, 0.3}, b{-0.1, -0.2, -0.05, 0.1, -0.02, -0.3};
+  for (int t = 0; t < 200; ++t) {
+    const double out = 0.5 + 0.4 * std::sin(0.1 * t);
+    a = decide(p, a, out);
+    b = decide(p, b, 1.0 - out);
+  }
+  for (std::size_t j = 0; j < 6; ++j) EXPECT_NEAR(a[j], -b[j], 1e-12);
+  // Uncontrolled, the system started with the long pole at 4° fails within a second: the cart's reaction tips the
+  // short pole past 36° first.
+  State s{0, 0, 0.07, 0, 0, 0};
+  int t = 0;
+  while (!failed(s) && t < 1000) {
+    s = decide(p, s, 0.5);
+    ++t;
+  }
+  EXPECT_GT(t, 5);
+  EXPECT_LT(t, 100);
+  EXPECT_GT(std::max(std::abs(s[2]), std::abs(s[4])), 0.628329);
+  EXPECT_LT(std::abs(s[0]), 2.4);
+  // A push to the right accelerates the cart to the right and the poles back.
+  const State d = derivatives(p, rest, 10.0);
+  EXPECT_GT(d[1], 0.0);
+  EXPECT_LT(d[3], 0.0);
+  EXPECT_LT(d[5], 0.0);
+}
+
+TEST(DoublePole, TaskScoresStepsBalanced) {
+  const auto task = make_task("double_pole", {{"max_steps", {"500", "t"}}});
+  // A constant push fails quickly; the outcome is the fraction of max_steps balanced.
+  const Genome push = Genome::from_genes({{1, NodeType::Input},
+                                          {2, NodeType::Input},
+                                          {3, NodeType::Input},
+                                          {4, NodeType::Input},
+                                          {5, NodeType::Input},
+                                          {6, NodeType::Input},
+                                          {7, NodeType::Bias},
+                                          {8, NodeType::Output}},
+                                         {{7, 8, 2.0, true, false, 1}});
+  const NeatPolicy policy(push);
+  const std::vector<Point> start{*task->success_point()};
+  const Outcome o = run_episodes(*task, policy, start).front();
+  EXPECT_FALSE(o.solved);
+  EXPECT_GT(o.steps, 1);
+  EXPECT_LT(o.steps, 500);
+  EXPECT_DOUBLE_EQ(o.fitness, o.steps / 500.0);
 }

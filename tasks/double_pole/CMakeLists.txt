@@ -1,0 +1,1 @@
+neuroevo_add_builtin(neuroevo_task_double_pole SOURCES double_pole.cpp)
