@@ -194,6 +194,7 @@ TEST(AcrobotTask, ObservationsAreWrapped) {
 TEST(AcrobotTask, BatchLanesMatchSingleEpisodes) {
   const auto task = make_task("acrobot_swingup");
   std::vector<Point> starts;
+  starts.reserve(7);
   for (int k = 0; k < 7; ++k) starts.push_back({{0.9 * k}});
   auto batch = task.start(starts);
   std::vector<int> actions(starts.size());

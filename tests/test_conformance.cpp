@@ -107,6 +107,7 @@ TEST(Conformance, EveryTask) {
 
     Rng rng(17);
     std::vector<Point> points;
+    points.reserve(16);
     for (int i = 0; i < 6; ++i) points.push_back(task->initial_point(rng));
     for (int i = 0; i < 3; ++i) points.push_back(task->offspring_point(points, rng));
     for (const auto& t : task->test_points()) points.push_back(t);

@@ -23,6 +23,7 @@ std::unique_ptr<Task> swingup() {
 
 std::vector<LinearPolicy> policies(int n, std::uint64_t seed) {
   std::vector<LinearPolicy> v;
+  v.reserve(static_cast<std::size_t>(n));
   Rng rng(seed);
   for (int i = 0; i < n; ++i) v.push_back(LinearPolicy::sample(4, 3, 1.0, rng));
   return v;
@@ -80,8 +81,8 @@ TEST(Evaluator, CachedPairsAreNeverReplayed) {
   // New points: only those are evaluated; an offspring equal to a known value needs no new episode.
   pop.replace(*task, 5, rng);
   ev.evaluate(candidates(ps), pop.points());
-  EXPECT_EQ(ev.counts().evaluations, counts.evaluations + 4u * 5u);
-  EXPECT_LE(ev.counts().episodes, counts.episodes + 4u * 5u);
+  EXPECT_EQ(ev.counts().evaluations, counts.evaluations + std::uint64_t{4 * 5});
+  EXPECT_LE(ev.counts().episodes, counts.episodes + std::uint64_t{4 * 5});
 
   // One new policy among old ones: SBB's count, (new × all) + (old × new points) only.
   const auto more = policies(6, 3);  // the first 4 are the same weights, but id 10 and 11 are new policies
@@ -119,7 +120,7 @@ TEST(Evaluator, RetainDropsDeadPoliciesAndPoints) {
   const auto before = ev.counts().evaluations;
   ev.evaluate(candidates(ps), pop.points());
   // policies 1 and 3 were forgotten and are evaluated again; policy 2 is not
-  EXPECT_EQ(ev.counts().evaluations, before + 2u * 10u);
+  EXPECT_EQ(ev.counts().evaluations, before + std::uint64_t{2 * 10});
 }
 
 TEST(Evaluator, SaveAndLoadRestoreCacheAndCounts) {

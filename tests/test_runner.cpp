@@ -330,3 +330,39 @@ TEST(Runner, ARunKilledBeforeItsFirstCheckpointStartsAgainCleanly) {
   EXPECT_EQ(log_without_wall(dir / "full"), log_without_wall(part));
   EXPECT_EQ(comparable_summary(dir / "full"), comparable_summary(part));
 }
+
+TEST(Runner, NeatIsIdenticalAtOneAndTwoThreadsAndAfterAResume) {
+  TempDir dir;
+  const auto cfg = dir.write("n.yaml", R"(experiment:
+  name: neat_determinism
+  seed: 6
+  checkpoint_every: 2
+task:
+  name: acrobot_swingup
+  max_steps: 60
+algorithm:
+  name: neat
+  generations: 8
+  population: 40
+  point_population: 12
+  point_gap: 3
+  compatibility_threshold: 1.5
+)");
+  ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "t1").string(), "--threads", "1", "--quiet"}).exit_code, 0);
+  ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "t2").string(), "--threads", "2", "--quiet"}).exit_code, 0);
+  EXPECT_EQ(comparable_summary(dir / "t1"), comparable_summary(dir / "t2"));
+  EXPECT_EQ(slurp(dir / "t1" / "champion.json"), slurp(dir / "t2" / "champion.json"));
+  EXPECT_EQ(log_without_wall(dir / "t1"), log_without_wall(dir / "t2"));
+  EXPECT_EQ(read_json_file(dir / "t1" / "summary.json").at("evaluations"), 8 * 40 * 12);
+  ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "r").string(), "--stop-after", "5", "--quiet"}).exit_code,
+            130);
+  ASSERT_EQ(run_cli({"run", "--resume", (dir / "r").string(), "--quiet"}).exit_code, 0);
+  EXPECT_EQ(comparable_summary(dir / "t1"), comparable_summary(dir / "r"));
+  EXPECT_EQ(slurp(dir / "t1" / "champion.json"), slurp(dir / "r" / "champion.json"));
+  // The champion genome reloads and plays the same.
+  const auto e = run_cli(
+      {"evaluate", (dir / "t1" / "champion.json").string(), "--task", "acrobot_swingup", "--set", "max_steps=60"});
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  EXPECT_EQ(nlohmann::json::parse(e.out).at("test_solved"),
+            read_json_file(dir / "t1" / "summary.json").at("test_solved"));
+}

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ranges>
 
 #include "neuroevo/errors.hpp"
 
@@ -83,11 +84,11 @@ void Program::analyse() {
   std::vector<std::uint8_t> needed(static_cast<std::size_t>(registers_), 0);
   needed[0] = 1;
   std::vector<Instruction> eff;
-  for (auto it = code_.rbegin(); it != code_.rend(); ++it) {
-    if (needed[it->dst] == 0) continue;
-    eff.push_back(*it);
-    if (!reads_destination(it->op)) needed[it->dst] = 0;
-    if (!it->from_input) needed[it->src] = 1;
+  for (const auto& ins : std::ranges::reverse_view(code_)) {
+    if (needed[ins.dst] == 0) continue;
+    eff.push_back(ins);
+    if (!reads_destination(ins.op)) needed[ins.dst] = 0;
+    if (!ins.from_input) needed[ins.src] = 1;
   }
   std::reverse(eff.begin(), eff.end());
   effective_ = std::move(eff);

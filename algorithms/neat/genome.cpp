@@ -329,7 +329,7 @@ nlohmann::json Genome::to_json() const {
   return {{"nodes", nodes}, {"connections", conns}};
 }
 
-Genome Genome::from_genes(std::vector<NodeGene> nodes, std::vector<ConnectionGene> connections) {
+Genome Genome::from_genes(std::vector<NodeGene> nodes, const std::vector<ConnectionGene>& connections) {
   Genome g;
   g.nodes_ = std::move(nodes);
   std::sort(g.nodes_.begin(), g.nodes_.end(), [](const NodeGene& x, const NodeGene& y) { return x.id < y.id; });
@@ -357,7 +357,7 @@ Genome Genome::from_json(const nlohmann::json& j) {
   for (const auto& c : j.at("connections"))
     connections.push_back({c.at(0).get<int>(), c.at(1).get<int>(), c.at(2).get<double>(), c.at(3).get<bool>(),
                            c.at(4).get<bool>(), c.at(5).get<std::int64_t>()});
-  return from_genes(std::move(nodes), std::move(connections));
+  return from_genes(std::move(nodes), connections);
 }
 
 std::string Genome::to_dot() const {

@@ -101,7 +101,7 @@ class Genome {
 
   // Builds a genome from genes (sorted here); throws UsageError if a connection joins unknown nodes or feeds a
   // sensor.
-  static Genome from_genes(std::vector<NodeGene> nodes, std::vector<ConnectionGene> connections);
+  static Genome from_genes(std::vector<NodeGene> nodes, const std::vector<ConnectionGene>& connections);
   nlohmann::json to_json() const;
   static Genome from_json(const nlohmann::json& j);
   std::string to_dot() const;

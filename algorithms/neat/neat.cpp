@@ -102,7 +102,7 @@ OutcomeTable Neat::evaluate(RunContext& ctx) {
   std::vector<Candidate> candidates;
   candidates.reserve(population_.size());
   for (const auto& o : population_) candidates.push_back({o.id, o.policy.get()});
-  const OutcomeTable table = ctx.evaluator.evaluate(candidates, points_.points());
+  OutcomeTable table = ctx.evaluator.evaluate(candidates, points_.points());
   for (std::size_t i = 0; i < population_.size(); ++i) {
     double sum = 0.0;
     for (std::size_t k = 0; k < table.num_points; ++k) sum += table.at(i, k).fitness;
