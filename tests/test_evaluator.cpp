@@ -81,8 +81,8 @@ TEST(Evaluator, CachedPairsAreNeverReplayed) {
   // New points: only those are evaluated; an offspring equal to a known value needs no new episode.
   pop.replace(*task, 5, rng);
   ev.evaluate(candidates(ps), pop.points());
-  EXPECT_EQ(ev.counts().evaluations, counts.evaluations + std::uint64_t{4 * 5});
-  EXPECT_LE(ev.counts().episodes, counts.episodes + std::uint64_t{4 * 5});
+  EXPECT_EQ(ev.counts().evaluations, counts.evaluations + 20u);  // 4 policies × 5 new points
+  EXPECT_LE(ev.counts().episodes, counts.episodes + 20u);
 
   // One new policy among old ones: SBB's count, (new × all) + (old × new points) only.
   const auto more = policies(6, 3);  // the first 4 are the same weights, but id 10 and 11 are new policies
@@ -120,7 +120,7 @@ TEST(Evaluator, RetainDropsDeadPoliciesAndPoints) {
   const auto before = ev.counts().evaluations;
   ev.evaluate(candidates(ps), pop.points());
   // policies 1 and 3 were forgotten and are evaluated again; policy 2 is not
-  EXPECT_EQ(ev.counts().evaluations, before + std::uint64_t{2 * 10});
+  EXPECT_EQ(ev.counts().evaluations, before + 20u);  // 2 forgotten policies × 10 points
 }
 
 TEST(Evaluator, SaveAndLoadRestoreCacheAndCounts) {

@@ -325,7 +325,7 @@ TEST(Sbb, CorruptCheckpointStateIsAUsageError) {
   a.initialize(ctx);
   a.run_generation(ctx, 0);
   const auto good = a.save_state();
-  auto expect_refused = [&](nlohmann::json state, const std::string& what) {
+  auto expect_refused = [&](const nlohmann::json& state, const std::string& what) {
     Sbb b(p);
     try {
       b.load_state(state, ctx);

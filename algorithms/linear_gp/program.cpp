@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <ranges>
 
 #include "neuroevo/errors.hpp"
 
@@ -84,7 +83,8 @@ void Program::analyse() {
   std::vector<std::uint8_t> needed(static_cast<std::size_t>(registers_), 0);
   needed[0] = 1;
   std::vector<Instruction> eff;
-  for (const auto& ins : std::ranges::reverse_view(code_)) {
+  for (std::size_t i = code_.size(); i-- > 0;) {
+    const Instruction& ins = code_[i];
     if (needed[ins.dst] == 0) continue;
     eff.push_back(ins);
     if (!reads_destination(ins.op)) needed[ins.dst] = 0;
