@@ -3,4 +3,4 @@ extends: ../paper/acrobot_swingup_neat.yaml
 experiment:
   name: quick_swingup_neat
 algorithm:
-  generations: 60
+  generations: 150

@@ -1,0 +1,6 @@
+# A quick NEAT generalization run (about a minute).
+extends: ../paper/acrobot_generalization_neat.yaml
+experiment:
+  name: quick_generalization_neat
+algorithm:
+  generations: 40
