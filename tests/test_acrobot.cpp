@@ -386,9 +386,9 @@ TEST(AcrobotSimulate, StoredEightyDecisionSwingUpStillReachesTheCaptureRegion) {
   EXPECT_EQ(last.rfind("80,", 0), 0u);
   EXPECT_TRUE(last.ends_with(",0.8666666666666667,1")) << last;  // G = (1 + 1 + 120/200) / 3
   // Under the stricter velocity reading (both velocities small) the same sequence does not end there.
-  const auto strict = test::run_cli({"simulate", "--task", "acrobot_swingup", "--set", "velocity_rule=all", "--start",
-                                     "4.71238898038469", "--actions",
-                                     test::source_path("tests/data/swingup_80_actions.txt").string()});
+  const auto strict =
+      test::run_cli({"simulate", "--task", "acrobot_swingup", "--set", "velocity_rule=all", "--start",
+                     "4.71238898038469", "--actions", test::source_path("tests/data/swingup_80_actions.txt").string()});
   ASSERT_EQ(strict.exit_code, 0) << strict.err;
   EXPECT_FALSE(strict.out.ends_with(",1\n"));
 }

@@ -49,10 +49,13 @@ Playthrough play(const Task& task, std::span<const Point> points, std::size_t fi
       const std::size_t pseudo = lane * 7 + t * 3 + lane * t;
       actions[i] = static_cast<int>(pseudo % static_cast<std::size_t>(task.num_actions()));
       for (int k = 0; k < task.num_actions(); ++k)
-        outputs(static_cast<Eigen::Index>(i), k) = static_cast<double>((pseudo + static_cast<std::size_t>(k)) % 11) / 10.0;
+        outputs(static_cast<Eigen::Index>(i), k) =
+            static_cast<double>((pseudo + static_cast<std::size_t>(k)) % 11) / 10.0;
     }
-    if (task.continuous_actions()) batch->step_continuous(outputs);
-    else batch->step(actions);
+    if (task.continuous_actions())
+      batch->step_continuous(outputs);
+    else
+      batch->step(actions);
     ++p.decisions;
     for (int lane = 0; lane < batch->lanes(); ++lane) {
       if (was_active[static_cast<std::size_t>(lane)] == 0) {

@@ -20,7 +20,8 @@ Genome make(std::vector<NodeGene> nodes, std::vector<ConnectionGene> genes) {
 
 // in 1, in 2, bias 3, out 4, hidden 5
 std::vector<NodeGene> small_nodes() {
-  return {{1, NodeType::Input}, {2, NodeType::Input}, {3, NodeType::Bias}, {4, NodeType::Output}, {5, NodeType::Hidden}};
+  return {
+      {1, NodeType::Input}, {2, NodeType::Input}, {3, NodeType::Bias}, {4, NodeType::Output}, {5, NodeType::Hidden}};
 }
 
 }  // namespace
@@ -90,10 +91,14 @@ TEST(NeatGenome, AddNodeDisablesTheSplitGeneAndKeepsItsWeightOnTheOutLink) {
 
 TEST(NeatGenome, CompatibilityDistanceByHand) {
   // a: innovations 1 2 3 5; b: 1 2 4 6 7. Matching 1, 2 (|Δw| = 0.5 and 1.5); disjoint 3, 4, 5; excess 6, 7.
-  const Genome a = make(small_nodes(), {{1, 4, 1.0, true, false, 1}, {2, 4, 1.0, true, false, 2},
-                                        {3, 4, 1.0, true, false, 3}, {1, 5, 1.0, true, false, 5}});
-  const Genome b = make(small_nodes(), {{1, 4, 0.5, true, false, 1}, {2, 4, 2.5, true, false, 2},
-                                        {5, 4, 1.0, true, false, 4}, {2, 5, 1.0, true, false, 6},
+  const Genome a = make(small_nodes(), {{1, 4, 1.0, true, false, 1},
+                                        {2, 4, 1.0, true, false, 2},
+                                        {3, 4, 1.0, true, false, 3},
+                                        {1, 5, 1.0, true, false, 5}});
+  const Genome b = make(small_nodes(), {{1, 4, 0.5, true, false, 1},
+                                        {2, 4, 2.5, true, false, 2},
+                                        {5, 4, 1.0, true, false, 4},
+                                        {2, 5, 1.0, true, false, 6},
                                         {3, 5, 1.0, true, false, 7}});
   const CompatibilitySettings c;  // c1 = c2 = 1, c3 = 0.4
   EXPECT_DOUBLE_EQ(Genome::distance(a, b, c), 1.0 * 2 + 1.0 * 3 + 0.4 * (0.5 + 1.5) / 2);
@@ -103,11 +108,15 @@ TEST(NeatGenome, CompatibilityDistanceByHand) {
 }
 
 TEST(NeatGenome, CrossoverAlignsGenesByInnovation) {
-  const Genome a = make(small_nodes(), {{1, 4, 1.0, true, false, 1}, {2, 4, 1.0, false, false, 2},
-                                        {3, 4, 1.0, true, false, 3}, {1, 5, 1.0, true, false, 5},
+  const Genome a = make(small_nodes(), {{1, 4, 1.0, true, false, 1},
+                                        {2, 4, 1.0, false, false, 2},
+                                        {3, 4, 1.0, true, false, 3},
+                                        {1, 5, 1.0, true, false, 5},
                                         {5, 4, 1.0, true, false, 8}});
-  const Genome b = make(small_nodes(), {{1, 4, -1.0, true, false, 1}, {2, 4, -1.0, true, false, 2},
-                                        {2, 5, -1.0, true, false, 6}, {5, 4, -1.0, true, false, 8}});
+  const Genome b = make(small_nodes(), {{1, 4, -1.0, true, false, 1},
+                                        {2, 4, -1.0, true, false, 2},
+                                        {2, 5, -1.0, true, false, 6},
+                                        {5, 4, -1.0, true, false, 8}});
   Rng rng(4);
   int from_b = 0;
   for (int i = 0; i < 200; ++i) {
@@ -186,17 +195,21 @@ TEST(NeatGenome, JsonRoundTripAndErrors) {
   const Genome back = Genome::from_json(nlohmann::json::parse(g.to_json().dump()));
   EXPECT_EQ(back, g);
   EXPECT_NE(g.to_dot().find("digraph genome"), std::string::npos);
-  EXPECT_THROW(Genome::from_json(nlohmann::json::parse(R"({"nodes":[[1,0],[2,2]],"connections":[[1,9,0.5,true,false,1]]})")),
-               UsageError);
-  EXPECT_THROW(Genome::from_json(nlohmann::json::parse(R"({"nodes":[[1,0],[2,2]],"connections":[[2,1,0.5,true,false,1]]})")),
-               UsageError);  // into a sensor
+  EXPECT_THROW(
+      Genome::from_json(nlohmann::json::parse(R"({"nodes":[[1,0],[2,2]],"connections":[[1,9,0.5,true,false,1]]})")),
+      UsageError);
+  EXPECT_THROW(
+      Genome::from_json(nlohmann::json::parse(R"({"nodes":[[1,0],[2,2]],"connections":[[2,1,0.5,true,false,1]]})")),
+      UsageError);  // into a sensor
   EXPECT_THROW(Genome::from_json(nlohmann::json::parse(R"({"nodes":[[1,7]],"connections":[]})")), UsageError);
 }
 
 TEST(NeatNetwork, FeedForwardActivationByHand) {
   // out = σ(w_h · h + w_b), h = σ(x1 − x2), σ(x) = 1 / (1 + e^(−4.924273 x))
-  const Genome g = make(small_nodes(), {{1, 5, 1.0, true, false, 1}, {2, 5, -1.0, true, false, 2},
-                                        {5, 4, 2.0, true, false, 3}, {3, 4, -1.0, true, false, 4}});
+  const Genome g = make(small_nodes(), {{1, 5, 1.0, true, false, 1},
+                                        {2, 5, -1.0, true, false, 2},
+                                        {5, 4, 2.0, true, false, 3},
+                                        {3, 4, -1.0, true, false, 4}});
   const Network net(g);
   EXPECT_EQ(net.inputs(), 2);
   EXPECT_EQ(net.outputs(), 1);

@@ -36,6 +36,13 @@ std::string log_without_wall(const std::filesystem::path& dir) {
   return out;
 }
 
+// Two runs that must have come out the same: summary (wall time aside), champion and per-generation log.
+void expect_same_run(const std::filesystem::path& a, const std::filesystem::path& b) {
+  EXPECT_EQ(comparable_summary(a), comparable_summary(b));
+  EXPECT_EQ(slurp(a / "champion.json"), slurp(b / "champion.json"));
+  EXPECT_EQ(log_without_wall(a), log_without_wall(b));
+}
+
 int rows(const std::filesystem::path& csv) {
   const auto text = slurp(csv);
   return static_cast<int>(std::count(text.begin(), text.end(), '\n')) - 1;
@@ -90,9 +97,7 @@ TEST(Runner, IdenticalResultsAtOneAndTwoThreads) {
                      "experiment.batch_width=3"})
                 .exit_code,
             0);
-  EXPECT_EQ(comparable_summary(dir / "t1"), comparable_summary(dir / "t2"));
-  EXPECT_EQ(slurp(dir / "t1" / "champion.json"), slurp(dir / "t2" / "champion.json"));
-  EXPECT_EQ(log_without_wall(dir / "t1"), log_without_wall(dir / "t2"));
+  expect_same_run(dir / "t1", dir / "t2");
   // A different seed gives a different run.
   ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "s5").string(), "--seed", "5", "--quiet"}).exit_code, 0);
   EXPECT_NE(slurp(dir / "t1" / "champion.json"), slurp(dir / "s5" / "champion.json"));
@@ -111,9 +116,7 @@ TEST(Runner, ResumeAfterAStopEndsWithTheSameResult) {
   EXPECT_EQ(rows(part / "generations.csv"), 7);
   const auto resume = run_cli({"run", "--resume", part.string(), "--threads", "1", "--quiet"});
   ASSERT_EQ(resume.exit_code, 0) << resume.err;
-  EXPECT_EQ(comparable_summary(dir / "full"), comparable_summary(part));
-  EXPECT_EQ(slurp(dir / "full" / "champion.json"), slurp(part / "champion.json"));
-  EXPECT_EQ(log_without_wall(dir / "full"), log_without_wall(part));
+  expect_same_run(dir / "full", part);
   // Resuming a finished run changes nothing.
   const auto before = slurp(part / "summary.json");
   ASSERT_EQ(run_cli({"run", "--resume", part.string(), "--quiet"}).exit_code, 0);
@@ -306,9 +309,7 @@ algorithm:
 )");
   ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "t1").string(), "--threads", "1", "--quiet"}).exit_code, 0);
   ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "t2").string(), "--threads", "2", "--quiet"}).exit_code, 0);
-  EXPECT_EQ(comparable_summary(dir / "t1"), comparable_summary(dir / "t2"));
-  EXPECT_EQ(slurp(dir / "t1" / "champion.json"), slurp(dir / "t2" / "champion.json"));
-  EXPECT_EQ(log_without_wall(dir / "t1"), log_without_wall(dir / "t2"));
+  expect_same_run(dir / "t1", dir / "t2");
   // Stopped in the middle of level 1 (generation 7 of 10), then resumed at another thread count.
   ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "r").string(), "--stop-after", "7", "--quiet"}).exit_code,
             130);
@@ -350,9 +351,7 @@ algorithm:
 )");
   ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "t1").string(), "--threads", "1", "--quiet"}).exit_code, 0);
   ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "t2").string(), "--threads", "2", "--quiet"}).exit_code, 0);
-  EXPECT_EQ(comparable_summary(dir / "t1"), comparable_summary(dir / "t2"));
-  EXPECT_EQ(slurp(dir / "t1" / "champion.json"), slurp(dir / "t2" / "champion.json"));
-  EXPECT_EQ(log_without_wall(dir / "t1"), log_without_wall(dir / "t2"));
+  expect_same_run(dir / "t1", dir / "t2");
   EXPECT_EQ(read_json_file(dir / "t1" / "summary.json").at("evaluations"), 8 * 40 * 12);
   ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "r").string(), "--stop-after", "5", "--quiet"}).exit_code,
             130);

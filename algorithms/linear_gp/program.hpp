@@ -26,9 +26,9 @@ inline constexpr int kNumOps = 8;
 
 struct Instruction {
   Op op = Op::Add;
-  std::uint8_t dst = 0;         // register x
-  std::uint8_t src = 0;         // register y, or observation y when from_input
-  bool from_input = false;      // the mode bit
+  std::uint8_t dst = 0;     // register x
+  std::uint8_t src = 0;     // register y, or observation y when from_input
+  bool from_input = false;  // the mode bit
   friend bool operator==(const Instruction&, const Instruction&) = default;
 };
 

@@ -68,9 +68,7 @@ Settings Settings::from(const Params& p) {
   s.p_mate_multipoint = p.get_double("p_mate_multipoint");
   s.dropoff_age = p.get_int32("dropoff_age");
   s.stop_when_solved = p.get_bool("stop_when_solved");
-  if (s.point_gap >= s.point_size && s.point_gap > 0)
-    throw UsageError(
-        fmt::format("neat: point_gap ({}) must be smaller than point_population ({})", s.point_gap, s.point_size));
+  PointPopulation::check_sizes(s.point_size, s.point_gap, "neat");
   return s;
 }
 

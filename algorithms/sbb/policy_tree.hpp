@@ -19,8 +19,8 @@ struct Symbiont {
 };
 
 struct Node {
-  std::uint64_t id = 0;                // the host's id
-  std::vector<Symbiont> members;       // in the host's order (ties go to the first)
+  std::uint64_t id = 0;           // the host's id
+  std::vector<Symbiont> members;  // in the host's order (ties go to the first)
 };
 
 // Frozen levels 0 … L−1; level l's hosts are the actions of level l + 1.

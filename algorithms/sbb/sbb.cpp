@@ -56,9 +56,7 @@ Settings Settings::from(const Params& p) {
   if (s.host_gap >= s.host_size)
     throw UsageError(
         fmt::format("sbb: host_gap ({}) must be smaller than host_population ({})", s.host_gap, s.host_size));
-  if (s.point_gap >= s.point_size && s.point_gap > 0)
-    throw UsageError(
-        fmt::format("sbb: point_gap ({}) must be smaller than point_population ({})", s.point_gap, s.point_size));
+  PointPopulation::check_sizes(s.point_size, s.point_gap, "sbb");
   if (s.levels > 1 && s.host_size - s.host_gap < 2)
     throw UsageError(
         fmt::format("sbb: with levels > 1, host_population − host_gap ({}) is the next level's action "

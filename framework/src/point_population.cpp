@@ -2,6 +2,10 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
+
+#include "neuroevo/errors.hpp"
+
 namespace neuroevo {
 
 PointPopulation::PointPopulation(const Task& task, int size, Rng& rng) {
@@ -28,6 +32,11 @@ std::span<const IdentifiedPoint> PointPopulation::replace(const Task& task, int 
   points_ = std::move(survivors);
   for (std::size_t i = 0; i < g; ++i) points_.push_back({next_id_++, task.offspring_point(parents, rng)});
   return std::span<const IdentifiedPoint>(points_).subspan(points_.size() - g);
+}
+
+void PointPopulation::check_sizes(int size, int gap, const std::string& owner) {
+  if (gap > 0 && gap >= size)
+    throw UsageError(fmt::format("{}: point_gap ({}) must be smaller than point_population ({})", owner, gap, size));
 }
 
 std::vector<Point> PointPopulation::values() const {

@@ -145,9 +145,10 @@ class SingleRun {
       if (cp.at("format") != kCheckpointFormat || cp.at("version") != kCheckpointVersion)
         throw UsageError(fmt::format("{}: not a neuroevo checkpoint of version {}", file.string(), kCheckpointVersion));
       if (cp.at("identity").get<std::string>() != identity)
-        throw UsageError(fmt::format("{}: the checkpoint was written by a different config than the one it is "
-                                     "resumed with",
-                                     file.string()));
+        throw UsageError(
+            fmt::format("{}: the checkpoint was written by a different config than the one it is "
+                        "resumed with",
+                        file.string()));
       finished = cp.value("finished", false);
       algorithm_->load_state(cp.at("algorithm"), ctx_);
       evaluator_.load(cp.at("evaluator"));

@@ -4,6 +4,7 @@
 // offspring routine from the surviving points.
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -26,6 +27,9 @@ class PointPopulation {
 
   // Removes `gap` points uniformly at random, then adds `gap` offspring of the survivors. Returns the new points.
   std::span<const IdentifiedPoint> replace(const Task& task, int gap, Rng& rng);
+
+  // Throws UsageError unless 0 ≤ gap < size (or gap = 0); `owner` names the algorithm in the message.
+  static void check_sizes(int size, int gap, const std::string& owner);
 
   std::span<const IdentifiedPoint> points() const { return points_; }
   std::vector<Point> values() const;
