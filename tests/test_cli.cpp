@@ -51,6 +51,9 @@ TEST(Cli, BadUsageExitsWithTwoAndAMessage) {
   r = run_cli({"simulate", "--task", "acrobat", "--start", "4.7", "--actions", "-"}, "0\n");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("unknown task 'acrobat' (registered tasks: "), std::string::npos) << r.err;
+  r = run_cli({"simulate", "--task", "xor", "--start", "0", "--actions", "-"}, "1\n");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("task 'xor' takes continuous values"), std::string::npos) << r.err;
   r = run_cli({"--help"});
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.out.find("simulate"), std::string::npos);
