@@ -52,7 +52,7 @@ TEST(Neat, PopulationSizeSpeciesAndCountsHoldEveryGeneration) {
     }
     ASSERT_EQ(members.size(), neat.species().size());
     most_species = std::max(most_species, neat.species().size());
-    const auto offspring = neat.allocate_offspring(g + 1);
+    const auto offspring = neat.allocate_offspring();
     ASSERT_EQ(std::accumulate(offspring.begin(), offspring.end(), 0), 150);
   }
   EXPECT_GT(most_species, 3u);

@@ -112,7 +112,7 @@ OutcomeTable Neat::evaluate(RunContext& ctx) {
   return table;
 }
 
-std::vector<int> Neat::allocate_offspring(int /*generation*/) {
+std::vector<int> Neat::allocate_offspring() {
   // Explicit fitness sharing with the stagnation penalty (NEAT 1.2.1 Species::adjust_fitness), then each
   // organism's share of the average, summed per species with the fractional parts carried over (count_offspring).
   std::map<int, std::vector<std::size_t>> members;
@@ -193,7 +193,7 @@ void Neat::mutate(Genome& g, Rng& rng) {
   }
 }
 
-void Neat::breed(const Task& /*task*/, int generation, Rng& rng) {
+void Neat::breed(Rng& rng) {
   tracker_.new_generation();
   // Species bookkeeping on the evaluated population: members best first, improvement ages, representatives.
   std::map<int, std::vector<std::size_t>> members;
@@ -211,7 +211,7 @@ void Neat::breed(const Task& /*task*/, int generation, Rng& rng) {
     }
     sp.representative = population_[list.front()].genome();
   }
-  const std::vector<int> expected = allocate_offspring(generation);
+  const std::vector<int> expected = allocate_offspring();
 
   std::vector<Organism> next;
   next.reserve(static_cast<std::size_t>(s_.population));
@@ -269,7 +269,7 @@ GenerationReport Neat::run_generation(RunContext& ctx, int generation) {
   const auto g = static_cast<std::uint64_t>(generation);
   if (generation > 0) {
     Rng rng = Rng::stream(ctx.seed, {tag("neat/breed"), g});
-    breed(ctx.task, generation, rng);
+    breed(rng);
     Rng point_rng = Rng::stream(ctx.seed, {tag("neat/points"), g});
     points_.replace(ctx.task, s_.point_gap, point_rng);
   }

@@ -70,10 +70,10 @@ class Neat final : public Algorithm {
 
   // Offspring per species for the evaluated population (NEAT 1.2.1 Population::epoch): sums to the population
   // size. Exposed for tests.
-  std::vector<int> allocate_offspring(int generation);
+  std::vector<int> allocate_offspring();
 
  private:
-  void breed(const Task& task, int generation, Rng& rng);
+  void breed(Rng& rng);
   void mutate(Genome& g, Rng& rng);
   int speciate(const Genome& g);
   OutcomeTable evaluate(RunContext& ctx);

@@ -83,7 +83,7 @@ SymbiontPool Sbb::pool() {
   return p;
 }
 
-Sbb::Host Sbb::make_host(std::vector<std::uint64_t> members, const Task& /*task*/) {
+Sbb::Host Sbb::make_host(std::vector<std::uint64_t> members) {
   Node node;
   node.id = next_host_id_++;
   for (auto id : members) node.members.push_back(symbionts_.at(id));
@@ -92,7 +92,7 @@ Sbb::Host Sbb::make_host(std::vector<std::uint64_t> members, const Task& /*task*
   return h;
 }
 
-void Sbb::start_level(const Task& task, Rng& rng) {
+void Sbb::start_level(Rng& rng) {
   // Hosts of two new symbionts with different actions and random programs, grown to a random size ≤ ω with
   // existing symbionts (SPEC §4 initialisation).
   const int actions = level_actions();
@@ -112,7 +112,7 @@ void Sbb::start_level(const Task& task, Rng& rng) {
       if (candidates.empty()) break;
       members.push_back(candidates[rng.below(candidates.size())]);
     }
-    hosts_.push_back(make_host(std::move(members), task));
+    hosts_.push_back(make_host(std::move(members)));
   }
 }
 
@@ -136,10 +136,10 @@ void Sbb::initialize(RunContext& ctx) {
   Rng point_rng = Rng::stream(ctx.seed, {tag("sbb/points/initial")});
   points_ = PointPopulation(ctx.task, s_.point_size, point_rng);
   Rng rng = Rng::stream(ctx.seed, {tag("sbb/level"), 0});
-  start_level(ctx.task, rng);
+  start_level(rng);
 }
 
-void Sbb::freeze_level(const Task& task) {
+void Sbb::freeze_level() {
   // SPEC §5: the whole host population becomes the next level's action set; host index = meta action.
   auto levels = std::make_shared<FrozenLevels>(*frozen_);
   std::vector<Node> nodes;
@@ -149,7 +149,6 @@ void Sbb::freeze_level(const Task& task) {
   ++level_;
   symbionts_.clear();
   symbiont_ids_.clear();
-  (void)task;
 }
 
 void Sbb::collect_garbage() {
@@ -162,9 +161,9 @@ void Sbb::collect_garbage() {
 GenerationReport Sbb::run_generation(RunContext& ctx, int generation) {
   const auto g = static_cast<std::uint64_t>(generation);
   if (generation / s_.generations > level_) {
-    freeze_level(ctx.task);
+    freeze_level();
     Rng level_rng = Rng::stream(ctx.seed, {tag("sbb/level"), static_cast<std::uint64_t>(level_)});
-    start_level(ctx.task, level_rng);
+    start_level(level_rng);
   }
   // 1. points
   if (generation > 0) {
@@ -178,7 +177,7 @@ GenerationReport Sbb::run_generation(RunContext& ctx, int generation) {
   for (int i = 0; i < s_.host_gap; ++i) {
     const auto& parent = hosts_[rng.below(survivors)];
     auto child = vary_host(parent.members, s_.rates, s_.shape, level_actions(), p, rng);
-    hosts_.push_back(make_host(std::move(child), ctx.task));
+    hosts_.push_back(make_host(std::move(child)));
   }
   // 3. evaluate (cached pairs are not replayed)
   std::vector<Candidate> candidates;

@@ -63,9 +63,9 @@ class Sbb final : public Algorithm {
 
  private:
   void adopt_task(const Task& task);
-  void start_level(const Task& task, Rng& rng);
-  void freeze_level(const Task& task);
-  Host make_host(std::vector<std::uint64_t> members, const Task& task);
+  void start_level(Rng& rng);
+  void freeze_level();
+  Host make_host(std::vector<std::uint64_t> members);
   SymbiontPool pool();
   void collect_garbage();
 
