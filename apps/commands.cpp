@@ -119,8 +119,8 @@ int simulate_command(const std::string& task_name, const std::vector<std::string
                      const std::string& actions_source, std::ostream& out) {
   const auto task = make_task(task_name, sets);
   if (task->continuous_actions())
-    throw UsageError(fmt::format("simulate plays sequences of discrete actions; task '{}' takes continuous values",
-                                 task_name));
+    throw UsageError(
+        fmt::format("simulate plays sequences of discrete actions; task '{}' takes continuous values", task_name));
   const Point point = task->parse_point(start);
   const auto actions = read_actions(actions_source, *task);
   std::size_t next = 0;
