@@ -108,7 +108,7 @@ TEST(Evaluator, SameResultsAtAnyThreadCountAndBatchWidth) {
   EXPECT_EQ(one.save(), narrow.save());
 }
 
-TEST(Evaluator, RetainDropsDeadPoliciesAndPoints) {
+TEST(Evaluator, RetainDropsDeadPolicies) {
   auto task = swingup();
   Rng rng(9);
   PointPopulation pop(*task, 10, rng);
@@ -121,6 +121,21 @@ TEST(Evaluator, RetainDropsDeadPoliciesAndPoints) {
   ev.evaluate(candidates(ps), pop.points());
   // policies 1 and 3 were forgotten and are evaluated again; policy 2 is not
   EXPECT_EQ(ev.counts().evaluations, before + 20u);  // 2 forgotten policies × 10 points
+}
+
+TEST(Evaluator, RetainDropsDeadPoints) {
+  auto task = swingup();
+  Rng rng(9);
+  PointPopulation pop(*task, 10, rng);
+  const auto ps = policies(2, 1);
+  Evaluator ev(*task, 1);
+  ev.evaluate(candidates(ps), pop.points());
+  const auto some = pop.points().subspan(0, 4);
+  const std::array<std::uint64_t, 2> both{1, 2};
+  ev.retain(both, some);
+  const auto before = ev.counts().evaluations;
+  ev.evaluate(candidates(ps), pop.points());
+  EXPECT_EQ(ev.counts().evaluations, before + 12u);  // 2 policies × the 6 forgotten points
 }
 
 TEST(Evaluator, SaveAndLoadRestoreCacheAndCounts) {
