@@ -19,6 +19,9 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(xsimd 8 REQUIRED)  # the lockstep kernels' vector type (framework/include/neuroevo/simd.hpp)
+# Debian's xsimd target names the header-only xtl as a link library although xsimd works without it.
+set_property(TARGET xsimd PROPERTY INTERFACE_LINK_LIBRARIES "")
 find_package(TBB REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -37,6 +40,14 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
 endif()
 if(NEUROEVO_WERROR)
   target_compile_options(neuroevo_warnings INTERFACE -Werror)
+endif()
+
+# Instruction set of the vector kernels (docs/performance.md). "native" builds for this machine's widest registers
+# (AVX-512 or AVX2 where present); "" leaves the compiler's default (SSE2 on x86-64). Results are the same bits
+# either way: the kernels use only correctly rounded IEEE operations and never fuse a multiply-add.
+set(NEUROEVO_ARCH "native" CACHE STRING "Value for -march= (empty: the compiler's default)")
+if(NEUROEVO_ARCH)
+  add_compile_options(-march=${NEUROEVO_ARCH})
 endif()
 
 include(GNUInstallDirs)

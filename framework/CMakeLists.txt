@@ -23,7 +23,7 @@ target_include_directories(neuroevo_framework PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(neuroevo_framework
-  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PUBLIC Eigen3::Eigen xsimd nlohmann_json::nlohmann_json
   PRIVATE neuroevo_warnings TBB::tbb yaml-cpp fmt::fmt spdlog::spdlog ${CMAKE_DL_LIBS})
 
 # The SDK as an installed CMake package: find_package(neuroevo) gives neuroevo::framework (plugins/README.md).

@@ -3,7 +3,7 @@
 # --plots adds what the result plots and policy-tree drawings need (matplotlib, Graphviz).
 set -euo pipefail
 packages=(build-essential cmake ninja-build pkg-config
-          libeigen3-dev libtbb-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
+          libeigen3-dev libxsimd-dev libtbb-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
           libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev)
 if [[ "${1:-}" == "--plots" ]]; then
   packages+=(python3 python3-numpy python3-matplotlib graphviz)

@@ -2,6 +2,9 @@
 // Spong's two-link acrobot in the "book" form of Sutton & Barto / Gymnasium, written in the paper's angle convention
 // (SPEC §3): θ1 is link 1's angle counter-clockwise from the horizontal (hanging straight down is 3π/2, the handstand
 // π/2), θ2 is link 2 relative to link 1. Integrated with classic 4th-order Runge–Kutta.
+//
+// These are the scalar entry points (one state at a time). They and the lockstep batch share one definition,
+// acrobot_kernel.hpp, and agree bit for bit; sin and cos are neuroevo/vmath.hpp's, not libm's.
 #include <array>
 
 namespace neuroevo::acrobot {

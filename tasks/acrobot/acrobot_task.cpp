@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "acrobot_kernel.hpp"
 #include "neuroevo/errors.hpp"
 #include "neuroevo/policy.hpp"
 #include "neuroevo/registry.hpp"
@@ -20,23 +21,27 @@ State start_state(const Point& p) {
   return {wrap_0_2pi(p.values.at(0)), 0.0, 0.0, 0.0};
 }
 
-// Episodes of one policy from many starts, advanced in lockstep; state stored structure-of-arrays.
+// Episodes of one policy from many starts, advanced in lockstep. The state lives structure-of-arrays in columns padded
+// to a whole number of vector registers; each step runs the kernel (acrobot_kernel.hpp) over simd::kWidth lanes at a
+// time and keeps the old values of lanes that have ended.
 class AcrobotBatch final : public EpisodeBatch {
  public:
   AcrobotBatch(const Settings& s, std::span<const Point> points)
       : s_(s),
+        k_(s.physics),
         n_(static_cast<int>(points.size())),
+        padded_((points.size() + simd::kWidth - 1) / simd::kWidth * simd::kWidth),
         obs_(n_, 4),
         active_(points.size(), 1),
         steps_(points.size(), 0),
-        best_(points.size(), 0.0),
         solved_(points.size(), 0),
-        last_(points.size()),
-        torque_(points.size(), 0.0) {
-    for (int i = 0; i < n_; ++i) {
-      const State x = start_state(points[static_cast<std::size_t>(i)]);
-      for (int j = 0; j < 4; ++j) obs_(i, j) = x[static_cast<std::size_t>(j)];
+        lanes_(kColumns * padded_, 0.0) {
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const State x = start_state(points[i]);
+      for (std::size_t j = 0; j < 4; ++j) column(j)[i] = x[j];
+      column(kLive)[i] = 1.0;
     }
+    publish();
   }
 
   int lanes() const override { return n_; }
@@ -45,30 +50,34 @@ class AcrobotBatch final : public EpisodeBatch {
 
   void step(std::span<const int> actions) override {
     static constexpr std::array<double, 3> kTorque{-1.0, 0.0, 1.0};
-    for (int i = 0; i < n_; ++i) {
-      const auto u = static_cast<std::size_t>(i);
-      if (active_[u] == 0) continue;
-      const int a = std::clamp(actions[u], 0, 2);
-      torque_[u] = kTorque[static_cast<std::size_t>(a)];
-      const State x = decide(s_.physics, {obs_(i, 0), obs_(i, 1), obs_(i, 2), obs_(i, 3)}, torque_[u]);
-      for (int j = 0; j < 4; ++j) obs_(i, j) = x[static_cast<std::size_t>(j)];
-      const int ts = ++steps_[u];
-      last_[u] = reward_terms(s_.region, s_.duration, x, ts, s_.max_steps);
-      best_[u] = std::max(best_[u], last_[u].reward);  // G = max over t (Eq. 5)
-      if (last_[u].in_capture) {
-        solved_[u] = 1;
-        active_[u] = 0;
-      } else if (ts >= s_.max_steps) {
-        active_[u] = 0;
-      }
+    double* tau = column(kTau);
+    double* ts = column(kTs);
+    for (std::size_t i = 0; i < active_.size(); ++i) {
+      if (active_[i] == 0) continue;
+      tau[i] = kTorque[static_cast<std::size_t>(std::clamp(actions[i], 0, 2))];
+      ts[i] = static_cast<double>(steps_[i] + 1);
     }
+    for (std::size_t b = 0; b < padded_; b += simd::kWidth) advance<simd::Batch>(b);
+    const double* capture = column(kCapture);
+    for (std::size_t i = 0; i < active_.size(); ++i) {
+      if (active_[i] == 0) continue;
+      const int t = ++steps_[i];
+      if (capture[i] != 0.0) {
+        solved_[i] = 1;
+        active_[i] = 0;
+      } else if (t >= s_.max_steps) {
+        active_[i] = 0;
+      }
+      if (active_[i] == 0) column(kLive)[i] = 0.0;
+    }
+    publish();
   }
 
-  double last_reward(int lane) const override { return last_[static_cast<std::size_t>(lane)].reward; }
+  double last_reward(int lane) const override { return column(kReward)[static_cast<std::size_t>(lane)]; }
 
   Outcome outcome(int lane) const override {
     const auto u = static_cast<std::size_t>(lane);
-    return {best_[u], solved_[u] != 0, steps_[u]};
+    return {column(kBest)[u], solved_[u] != 0, steps_[u]};
   }
 
   std::vector<std::string> info_names() const override {
@@ -77,23 +86,58 @@ class AcrobotBatch final : public EpisodeBatch {
 
   void info(int lane, std::span<double> out) const override {
     const auto u = static_cast<std::size_t>(lane);
-    const auto& t = last_[u];
-    const std::array<double, 10> v{
-        obs_(lane, 0), obs_(lane, 1), obs_(lane, 2), obs_(lane, 3), torque_[u],
-        t.fp,          t.fv,          t.fd,          best_[u],      t.in_capture ? 1.0 : 0.0};
+    const std::array<double, 10> v{column(0)[u],   column(1)[u],  column(2)[u],    column(3)[u],
+                                   column(kTau)[u], column(kFp)[u], column(kFv)[u], column(kFd)[u],
+                                   column(kBest)[u], column(kCapture)[u]};
     std::copy_n(v.begin(), std::min(out.size(), v.size()), out.begin());
   }
 
  private:
+  // Columns of lanes_: the state θ1, θ2, θ̇1, θ̇2 (0–3), then the rest of each lane's episode.
+  enum Column : std::size_t { kTau = 4, kTs, kLive, kBest, kFp, kFv, kFd, kReward, kCapture, kColumns };
+  double* column(std::size_t c) { return lanes_.data() + c * padded_; }
+  const double* column(std::size_t c) const { return lanes_.data() + c * padded_; }
+
+  // One decision for the lanes [b, b + width) that are still running.
+  template <class V>
+  void advance(std::size_t b) {
+    const V live = simd::load<V>(column(kLive) + b);
+    const auto running = live != V(0.0);
+    if (!simd::any(running)) return;
+    const kernel::StateV<V> before{simd::load<V>(column(0) + b), simd::load<V>(column(1) + b),
+                                   simd::load<V>(column(2) + b), simd::load<V>(column(3) + b)};
+    const auto after = kernel::decide(s_.physics, k_, before, simd::load<V>(column(kTau) + b));
+    const auto r = kernel::reward_terms(s_.region, s_.duration, after, simd::load<V>(column(kTs) + b), s_.max_steps);
+    auto keep = [&](std::size_t c, const V& fresh) {
+      simd::store(column(c) + b, simd::select(running, fresh, simd::load<V>(column(c) + b)));
+    };
+    keep(0, after.th1);
+    keep(1, after.th2);
+    keep(2, after.w1);
+    keep(3, after.w2);
+    keep(kFp, r.fp);
+    keep(kFv, r.fv);
+    keep(kFd, r.fd);
+    keep(kReward, r.reward);
+    keep(kBest, simd::max(simd::load<V>(column(kBest) + b), r.reward));  // G = max over t (Eq. 5)
+    keep(kCapture, simd::select(r.in_capture, V(1.0), V(0.0)));
+  }
+
+  // Observations are a lanes × 4 view of the state columns.
+  void publish() {
+    for (Eigen::Index j = 0; j < 4; ++j)
+      obs_.col(j) = Eigen::Map<const Eigen::ArrayXd>(column(static_cast<std::size_t>(j)), n_);
+  }
+
   const Settings& s_;
+  kernel::Coefficients k_;
   int n_;
+  std::size_t padded_;
   Observations obs_;
   std::vector<std::uint8_t> active_;
   std::vector<int> steps_;
-  std::vector<double> best_;
   std::vector<std::uint8_t> solved_;
-  std::vector<RewardTerms> last_;
-  std::vector<double> torque_;
+  std::vector<double> lanes_;
 };
 
 }  // namespace

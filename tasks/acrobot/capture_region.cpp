@@ -1,6 +1,7 @@
 #include "capture_region.hpp"
 
-#include <cmath>
+#include "acrobot_kernel.hpp"
+
 #include <numbers>
 
 namespace neuroevo::acrobot {
@@ -11,28 +12,9 @@ bool CaptureRegion::in_position(const State& s) const {
 }
 
 RewardTerms reward_terms(const CaptureRegion& region, DurationReward duration, const State& s, int ts, int d_max) {
-  RewardTerms r;
-  const bool in_window = region.in_position(s);
-  // Eq. 2
-  r.fp = in_window ? 1.0 : (std::sin(s[0]) + std::sin(s[0] + s[1]) + 2.0) / 4.0;
-  // Eq. 3
-  const double v1 = std::abs(s[2]), v2 = std::abs(s[3]);
-  if (!in_window || v1 > region.velocity_limit || v2 > region.velocity_limit) {
-    r.fv = 0.0;
-  } else {
-    const bool small = region.velocity_rule == VelocityRule::Any
-                           ? (v1 < region.velocity_tolerance || v2 < region.velocity_tolerance)
-                           : (v1 < region.velocity_tolerance && v2 < region.velocity_tolerance);
-    r.fv = small ? 1.0 : (2.0 * region.velocity_limit - v1 - v2) / (2.0 * region.velocity_limit);
-  }
-  // Eq. 4 (SPEC §3 F_d: a faster arrival scores more unless as_printed)
-  if (r.fv == 1.0) {
-    r.fd =
-        duration == DurationReward::Faster ? static_cast<double>(d_max - ts) / d_max : static_cast<double>(ts) / d_max;
-  }
-  r.reward = (r.fp + r.fv + r.fd) / 3.0;
-  r.in_capture = in_window && r.fv == 1.0;
-  return r;
+  const auto r = kernel::reward_terms<double>(region, duration, {s[0], s[1], s[2], s[3]}, static_cast<double>(ts),
+                                              d_max);
+  return {r.fp, r.fv, r.fd, r.reward, r.in_capture};
 }
 
 }  // namespace neuroevo::acrobot

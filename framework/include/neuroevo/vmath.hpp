@@ -1,0 +1,143 @@
+#pragma once
+// sin, cos, exp and log for the lockstep kernels, written once for the scalar reference (double) and the vector path
+// (simd::Batch) from the primitives of neuroevo/simd.hpp, so both give the same bits on every lane (SPEC §8).
+//
+// The algorithms are the classic fdlibm ones (Sun Microsystems, 1993): Cody–Waite reduction and minimax
+// polynomials on a reduced interval. Accuracy against glibc is checked in tests/test_vmath.cpp (within 2 ulp on the
+// ranges below). Domains:
+//   sin, cos, sincos  |x| ≤ 1e6 rad; beyond that (and for ±inf, NaN) the result is NaN
+//   exp               overflow to +inf above 709.78, 0 below −745.13 (subnormal results in between)
+//   log               x > 0 (subnormals included); log(0) = −inf, log(+inf) = +inf, NaN for x < 0 or NaN
+#include <limits>
+
+#include "neuroevo/simd.hpp"
+
+namespace neuroevo::vm {
+
+using simd::select;
+
+// sin(x) and cos(x) of one argument reduction.
+template <class V>
+void sincos(const V& x, V& sin_out, V& cos_out) {
+  // x = k·π/2 + r with |r| ≤ π/4 (+ rounding); π/2 in three parts, the first two with 33 significant bits so that
+  // k·part is exact for |k| < 2^20.
+  constexpr double kTwoOverPi = 6.36619772367581382433e-01;
+  constexpr double kPio2_1 = 1.57079632673412561417e+00;
+  constexpr double kPio2_2 = 6.07710050630396597660e-11;
+  constexpr double kPio2_2t = 2.02226624879595063154e-21;
+  const auto in_domain = simd::abs(x) <= V(1e6);
+  const V xs = select(in_domain, x, V(0.0));
+  const V k = simd::round_even(xs * V(kTwoOverPi));
+  const V r = ((xs - k * V(kPio2_1)) - k * V(kPio2_2)) - k * V(kPio2_2t);
+
+  // fdlibm __kernel_sin / __kernel_cos on [−π/4, π/4].
+  const V z = r * r;
+  const V ps = V(8.33333333332248946124e-03) +
+               z * (V(-1.98412698298579493134e-04) +
+                    z * (V(2.75573137070700676789e-06) +
+                         z * (V(-2.50507602534068634195e-08) + z * V(1.58969099521155010221e-10))));
+  const V s = r + (z * r) * (V(-1.66666666666666324348e-01) + z * ps);
+  const V pc = z * (V(4.16666666666666019037e-02) +
+                    z * (V(-1.38888888888741095749e-03) +
+                         z * (V(2.48015872894767294178e-05) +
+                              z * (V(-2.75573143513906633035e-07) +
+                                   z * (V(2.08757232129817482790e-09) + z * V(-1.13596475577881948265e-11))))));
+  const V hz = V(0.5) * z;
+  const V w = V(1.0) - hz;
+  const V c = w + (((V(1.0) - w) - hz) + z * pc);
+
+  // Quadrant q = k mod 4: (sin, cos) = (s, c), (c, −s), (−s, −c), (−c, s).
+  const V k4 = simd::round_even(k * V(0.25) - V(0.375));  // floor(k / 4)
+  const V q = k - V(4.0) * k4;
+  const auto odd = simd::either(q == V(1.0), q == V(3.0));
+  const V sv = select(odd, c, s);
+  const V cv = select(odd, s, c);
+  const V nan(std::numeric_limits<double>::quiet_NaN());
+  sin_out = select(in_domain, select(q >= V(2.0), -sv, sv), nan);
+  cos_out = select(in_domain, select(simd::either(q == V(1.0), q == V(2.0)), -cv, cv), nan);
+}
+
+template <class V>
+V sin(const V& x) {
+  V s, c;
+  sincos(x, s, c);
+  return s;
+}
+
+template <class V>
+V cos(const V& x) {
+  V s, c;
+  sincos(x, s, c);
+  return c;
+}
+
+namespace detail {
+
+// 2^n for integer-valued n in [−1022, 1023]: n + 1023 placed in the exponent field.
+template <class V>
+V pow2(const V& n) {
+  // 2^52 + 1023 + n holds 1023 + n in its low mantissa bits; shifting left by 52 moves them into the exponent.
+  const V t = n + V(4503599627370496.0 + 1023.0);
+  return simd::from_bits(simd::to_bits(t) << 52);
+}
+
+}  // namespace detail
+
+template <class V>
+V exp(const V& x) {
+  constexpr double kInvLn2 = 1.44269504088896338700e+00;
+  constexpr double kLn2Hi = 6.93147180369123816490e-01;
+  constexpr double kLn2Lo = 1.90821492927058770002e-10;
+  const V xc = simd::min(simd::max(x, V(-746.0)), V(710.0));  // keeps k in range; NaN stays NaN
+  const V k = simd::round_even(xc * V(kInvLn2));
+  const V hi = xc - k * V(kLn2Hi);
+  const V lo = k * V(kLn2Lo);
+  const V r = hi - lo;
+  const V t = r * r;
+  const V c = r - t * (V(1.66666666666666019037e-01) +
+                       t * (V(-2.77777777770155933842e-03) +
+                            t * (V(6.61375632143793436117e-05) +
+                                 t * (V(-1.65339022054652515390e-06) + t * V(4.13813679705723846039e-08)))));
+  const V y = V(1.0) - ((lo - (r * c) / (V(2.0) - c)) - hi);
+  // y·2^k in two factors so that each is a normal number (k from −1077 to 1024).
+  const V k1 = simd::floor(k * V(0.5));
+  const V scaled = (y * detail::pow2(k1)) * detail::pow2(k - k1);
+  const V inf(std::numeric_limits<double>::infinity());
+  return select(x > V(709.782712893383973096), inf, select(x < V(-745.133219101941108420), V(0.0), scaled));
+}
+
+template <class V>
+V log(const V& x) {
+  constexpr double kLn2Hi = 6.93147180369123816490e-01;
+  constexpr double kLn2Lo = 1.90821492927058770002e-10;
+  using B = simd::BitsOf<V>;
+  // Subnormals are scaled into the normal range first.
+  const auto tiny = x < V(2.2250738585072014e-308);
+  const V xn = select(tiny, x * V(18014398509481984.0), x);  // × 2^54
+  const B bits = simd::to_bits(xn);
+  // Exponent field as a double: 2^52 + field, minus 2^52.
+  const V field = simd::from_bits((bits >> 52) | B(0x4330000000000000ULL)) - V(4503599627370496.0);
+  V k = field - select(tiny, V(1023.0 + 54.0), V(1023.0));
+  V m = simd::from_bits((bits & B(0x000fffffffffffffULL)) | B(0x3ff0000000000000ULL));  // in [1, 2)
+  const auto high = m > V(1.41421356237309504880);
+  m = select(high, m * V(0.5), m);
+  k = select(high, k + V(1.0), k);
+  const V f = m - V(1.0);
+  // fdlibm __ieee754_log on [√2/2, √2].
+  const V s = f / (V(2.0) + f);
+  const V z = s * s;
+  const V w = z * z;
+  const V t1 = w * (V(3.999999999940941908e-01) + w * (V(2.222219843214978396e-01) + w * V(1.531383769920937332e-01)));
+  const V t2 = z * (V(6.666666666666735130e-01) +
+                    w * (V(2.857142874366239149e-01) + w * (V(1.818357216161805012e-01) + w * V(1.479819860511658591e-01))));
+  const V rr = t2 + t1;
+  const V hfsq = V(0.5) * f * f;
+  const V result = k * V(kLn2Hi) - ((hfsq - (s * (hfsq + rr) + k * V(kLn2Lo))) - f);
+  const V inf(std::numeric_limits<double>::infinity());
+  const V nan(std::numeric_limits<double>::quiet_NaN());
+  V out = select(x == V(0.0), -inf, result);
+  out = select(x == inf, inf, out);
+  return select(simd::either(x < V(0.0), x != x), nan, out);
+}
+
+}  // namespace neuroevo::vm
