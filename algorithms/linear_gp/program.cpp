@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "neuroevo/errors.hpp"
+#include "neuroevo/vmath.hpp"
 
 namespace neuroevo::lgp {
 namespace {
@@ -12,8 +13,11 @@ bool reads_destination(Op op) {
   return op != Op::Cos && op != Op::Log && op != Op::Exp;
 }
 
-inline double apply(Op op, double x, double s) {
-  double r = 0.0;
+// One instruction on one lane (V = double) or on simd::kWidth lanes (V = simd::Batch): the same operations, so the
+// scalar reference and the lockstep interpreter agree bit for bit.
+template <class V>
+V apply(Op op, const V& x, const V& s) {
+  V r(0.0);
   switch (op) {
     case Op::Add:
       r = x + s;
@@ -28,19 +32,19 @@ inline double apply(Op op, double x, double s) {
       r = x / s;
       break;
     case Op::Cos:
-      r = std::cos(s);
+      r = vm::cos(s);
       break;
     case Op::Log:
-      r = std::log(std::abs(s));
+      r = vm::log(simd::abs(s));
       break;
     case Op::Exp:
-      r = std::exp(s);
+      r = vm::exp(s);
       break;
     case Op::CondNegate:
-      r = x < s ? -x : x;
+      r = simd::select(x < s, simd::neg(x), x);
       break;
   }
-  return std::isfinite(r) ? r : 0.0;  // protected semantics (SPEC §4)
+  return simd::select(simd::is_finite(r), r, V(0.0));  // protected semantics (SPEC §4)
 }
 
 double run(const std::vector<Instruction>& code, int registers, std::span<const double> input) {
@@ -48,7 +52,7 @@ double run(const std::vector<Instruction>& code, int registers, std::span<const 
   const auto n_in = input.size();
   for (const auto& ins : code) {
     const double s = ins.from_input ? input[ins.src % n_in] : r[ins.src];
-    r[ins.dst] = apply(ins.op, r[ins.dst], s);
+    r[ins.dst] = apply<double>(ins.op, r[ins.dst], s);
   }
   return r[0];
 }
@@ -164,24 +168,66 @@ double execute(const Program& p, std::span<const double> input, bool skip_intron
   return run(skip_introns ? p.effective() : p.code(), p.registers(), input);
 }
 
-void execute_batch(const Program& p, const Observations& obs, std::span<const int> lanes, std::span<double> out,
-                   Scratch& scratch) {
-  const auto n = lanes.size();
-  const auto regs = static_cast<std::size_t>(p.registers());
-  scratch.registers.assign(regs * n, 0.0);
+void gather(const Observations& obs, std::span<const int> lanes, Scratch& scratch) {
+  const std::size_t n = lanes.size();
+  scratch.lanes = n;
+  scratch.padded = (n + simd::kWidth - 1) / simd::kWidth * simd::kWidth;
+  scratch.input_count = static_cast<std::size_t>(obs.cols());
+  scratch.inputs.assign(scratch.input_count * scratch.padded, 0.0);
+  for (std::size_t c = 0; c < scratch.input_count; ++c) {
+    double* col = scratch.inputs.data() + c * scratch.padded;
+    for (std::size_t i = 0; i < n; ++i) col[i] = obs(lanes[i], static_cast<Eigen::Index>(c));
+  }
+}
+
+void execute_gathered(const Program& p, Scratch& scratch, std::span<double> out) {
+  using V = simd::Batch;
+  const std::size_t padded = scratch.padded;
+  scratch.registers.assign(static_cast<std::size_t>(p.registers()) * padded, 0.0);
   double* r = scratch.registers.data();
-  const auto n_in = static_cast<std::size_t>(obs.cols());
+  const double* in = scratch.inputs.data();
   for (const auto& ins : p.effective()) {
-    double* x = r + ins.dst * n;
-    if (ins.from_input) {
-      const auto col = static_cast<Eigen::Index>(ins.src % n_in);
-      for (std::size_t i = 0; i < n; ++i) x[i] = apply(ins.op, x[i], obs(lanes[i], col));
-    } else {
-      const double* s = r + ins.src * n;
-      for (std::size_t i = 0; i < n; ++i) x[i] = apply(ins.op, x[i], s[i]);
+    double* x = r + ins.dst * padded;
+    const double* s = ins.from_input ? in + (ins.src % scratch.input_count) * padded : r + ins.src * padded;
+    auto each_lane = [&](auto op) {
+      for (std::size_t b = 0; b < padded; b += simd::kWidth)
+        simd::store(x + b, op(simd::load<V>(x + b), simd::load<V>(s + b)));
+    };
+    // The operation is chosen once per instruction, outside the loop over lanes.
+    switch (ins.op) {
+      case Op::Add:
+        each_lane([](const V& a, const V& b) { return apply(Op::Add, a, b); });
+        break;
+      case Op::Sub:
+        each_lane([](const V& a, const V& b) { return apply(Op::Sub, a, b); });
+        break;
+      case Op::Mul:
+        each_lane([](const V& a, const V& b) { return apply(Op::Mul, a, b); });
+        break;
+      case Op::Div:
+        each_lane([](const V& a, const V& b) { return apply(Op::Div, a, b); });
+        break;
+      case Op::Cos:
+        each_lane([](const V& a, const V& b) { return apply(Op::Cos, a, b); });
+        break;
+      case Op::Log:
+        each_lane([](const V& a, const V& b) { return apply(Op::Log, a, b); });
+        break;
+      case Op::Exp:
+        each_lane([](const V& a, const V& b) { return apply(Op::Exp, a, b); });
+        break;
+      case Op::CondNegate:
+        each_lane([](const V& a, const V& b) { return apply(Op::CondNegate, a, b); });
+        break;
     }
   }
-  std::copy_n(r, n, out.begin());
+  std::copy_n(r, scratch.lanes, out.begin());
+}
+
+void execute_batch(const Program& p, const Observations& obs, std::span<const int> lanes, std::span<double> out,
+                   Scratch& scratch) {
+  gather(obs, lanes, scratch);
+  execute_gathered(p, scratch, out);
 }
 
 }  // namespace neuroevo::lgp

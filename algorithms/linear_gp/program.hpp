@@ -6,7 +6,8 @@
 //   R[x] ← op(S)       op ∈ {cos, ln, exp}
 //   if (R[x] < S) R[x] ← −R[x]
 // where the source S is a register R[y] or, by the mode bit, observation y. Protected semantics: ln uses |S|; any
-// non-finite result is replaced by 0. The bid is sigmoid(R[0]); winners are compared on R[0] directly (the same
+// non-finite result is replaced by 0. cos, ln and exp are neuroevo/vmath.hpp's (within 2 ulp of glibc; cos of
+// |S| > 1e6 is NaN, hence 0), so that the lockstep interpreter and execute() agree bit for bit. The bid is sigmoid(R[0]); winners are compared on R[0] directly (the same
 // order, without the sigmoid's float ties).
 //
 // Intron removal: only instructions that can affect R[0] are executed (`effective()`); the results are identical.
@@ -76,13 +77,20 @@ class Program {
 // reference the intron removal is tested against).
 double execute(const Program& p, std::span<const double> input, bool skip_introns = true);
 
-// Registers for batch execution, reused across calls (one per worker).
+// Lockstep batch execution (SPEC §8): the observations of the lanes are gathered once into padded columns, then
+// each effective instruction runs across all lanes, simd::kWidth at a time, before the next. Lane i's result equals
+// execute() on its observation bit for bit.
 struct Scratch {
-  std::vector<double> registers;  // registers × lanes, register-major
+  std::size_t lanes = 0, padded = 0, input_count = 0;
+  std::vector<double> inputs;     // input_count × padded, column-major
+  std::vector<double> registers;  // registers × padded, register-major
 };
 
-// R[0] of `p` for the observation rows `lanes` of `obs`: out[i] belongs to obs row lanes[i]. Each effective
-// instruction runs across all lanes before the next (lockstep).
+// Copies the observation rows `lanes` of `obs` into scratch (once for all the programs of a host).
+void gather(const Observations& obs, std::span<const int> lanes, Scratch& scratch);
+// R[0] of `p` for every gathered lane: out[i] belongs to the i-th gathered lane.
+void execute_gathered(const Program& p, Scratch& scratch, std::span<double> out);
+// gather + execute_gathered.
 void execute_batch(const Program& p, const Observations& obs, std::span<const int> lanes, std::span<double> out,
                    Scratch& scratch);
 

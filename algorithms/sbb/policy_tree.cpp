@@ -31,9 +31,9 @@ void PolicyTree::decide_lanes(const Node& node, int level, const Observations& o
   const std::size_t n = lanes.size();
   std::vector<double> best(n), bid(n);
   std::vector<int> winner(n, 0);
+  lgp::gather(obs, lanes, scratch);
   for (std::size_t m = 0; m < node.members.size(); ++m) {
-    lgp::execute_batch(node.members[m].program, obs, lanes, m == 0 ? std::span<double>(best) : std::span<double>(bid),
-                       scratch);
+    lgp::execute_gathered(node.members[m].program, scratch, m == 0 ? std::span<double>(best) : std::span<double>(bid));
     if (m == 0) continue;
     for (std::size_t i = 0; i < n; ++i)
       if (bid[i] > best[i]) {  // strictly higher: ties go to the first symbiont in the host's order (SPEC §4)

@@ -41,7 +41,7 @@ struct Coefficients {
 //   φ2 = m2 lc2 g cos(θ1 + θ2)
 //   φ1 = −m2 l1 lc2 θ̇2² sin θ2 − 2 m2 l1 lc2 θ̇2 θ̇1 sin θ2 + (m1 lc1 + m2 l1) g cos θ1 + φ2
 //   θ̈2 = (τ + d2/d1 φ1 − m2 l1 lc2 θ̇1² sin θ2 − φ2) / (m2 lc2² + I2 − d2²/d1)      θ̈1 = −(d2 θ̈2 + φ1) / d1
-// cos(θ1 + θ2) comes from the angle-sum identity, so one sincos per angle serves all three terms.
+// Negation is simd::neg (a sign flip on both paths). cos(θ1 + θ2) comes from the angle-sum identity, so one sincos per angle serves all three terms.
 template <class V>
 StateV<V> derivatives(const Coefficients& k, const StateV<V>& s, const V& tau) {
   V s1, c1, s2, c2;
@@ -52,9 +52,9 @@ StateV<V> derivatives(const Coefficients& k, const StateV<V>& s, const V& tau) {
   const V d2 = V(k.d2_const) + V(k.d2_cos) * c2;
   const V phi2 = V(k.g2) * c12;
   const V hs2 = V(k.h) * s2;
-  const V phi1 = -(hs2 * s.w2 * s.w2) - V(2.0) * hs2 * s.w2 * s.w1 + V(k.g1) * c1 + phi2;
+  const V phi1 = simd::neg(hs2 * s.w2 * s.w2) - V(2.0) * hs2 * s.w2 * s.w1 + V(k.g1) * c1 + phi2;
   const V a2 = (tau + d2 / d1 * phi1 - hs2 * s.w1 * s.w1 - phi2) / (V(k.a2_den) - d2 * d2 / d1);
-  const V a1 = -(d2 * a2 + phi1) / d1;
+  const V a1 = simd::neg(d2 * a2 + phi1) / d1;
   return {s.w1, s.w2, a1, a2};
 }
 

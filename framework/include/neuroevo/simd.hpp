@@ -52,6 +52,16 @@ inline Mask negate(const Mask& a) { return ~a; }
 inline bool any(bool a) { return a; }
 inline bool any(const Mask& a) { return xsimd::any(a); }
 
+// Bit patterns.
+inline std::uint64_t to_bits(double x) { return std::bit_cast<std::uint64_t>(x); }
+inline Bits to_bits(const Batch& x) { return xsimd::bitwise_cast<Bits>(x); }
+inline double from_bits(std::uint64_t b) { return std::bit_cast<double>(b); }
+inline Batch from_bits(const Bits& b) { return xsimd::bitwise_cast<Batch>(b); }
+
+// −x by flipping the sign bit (xsimd 8.1's AVX-512 negation computes 0 − x, which turns −0 into +0).
+inline double neg(double x) { return -x; }
+inline Batch neg(const Batch& x) { return from_bits(to_bits(x) ^ Bits(1ULL << 63)); }
+
 // |x|, exact.
 inline double abs(double x) { return std::bit_cast<double>(std::bit_cast<std::uint64_t>(x) & ~(1ULL << 63)); }
 inline Batch abs(const Batch& x) { return xsimd::abs(x); }
@@ -82,11 +92,12 @@ MaskOf<V> is_finite(const V& x) {
   return (x - x) == V(0.0);
 }
 
-// Bit patterns.
-inline std::uint64_t to_bits(double x) { return std::bit_cast<std::uint64_t>(x); }
-inline Bits to_bits(const Batch& x) { return xsimd::bitwise_cast<Bits>(x); }
-inline double from_bits(std::uint64_t b) { return std::bit_cast<double>(b); }
-inline Batch from_bits(const Bits& b) { return xsimd::bitwise_cast<Batch>(b); }
+// Shifts of bit patterns by 52 (the width of a double's mantissa field). The batch form shifts by a vector of counts:
+// GCC 12's immediate-count AVX-512 shift intrinsics trip -Wuninitialized inside its own headers (GCC PR 105593).
+inline std::uint64_t shift_left_52(std::uint64_t b) { return b << 52; }
+inline Bits shift_left_52(const Bits& b) { return b << Bits(52); }
+inline std::uint64_t shift_right_52(std::uint64_t b) { return b >> 52; }
+inline Bits shift_right_52(const Bits& b) { return b >> Bits(52); }
 
 // Loads and stores of one V: kWidth consecutive lanes, or one lane on the scalar path.
 template <class V>

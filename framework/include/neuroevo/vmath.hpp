@@ -53,8 +53,8 @@ void sincos(const V& x, V& sin_out, V& cos_out) {
   const V sv = select(odd, c, s);
   const V cv = select(odd, s, c);
   const V nan(std::numeric_limits<double>::quiet_NaN());
-  sin_out = select(in_domain, select(q >= V(2.0), -sv, sv), nan);
-  cos_out = select(in_domain, select(simd::either(q == V(1.0), q == V(2.0)), -cv, cv), nan);
+  sin_out = select(in_domain, select(q >= V(2.0), simd::neg(sv), sv), nan);
+  cos_out = select(in_domain, select(simd::either(q == V(1.0), q == V(2.0)), simd::neg(cv), cv), nan);
 }
 
 template <class V>
@@ -78,7 +78,7 @@ template <class V>
 V pow2(const V& n) {
   // 2^52 + 1023 + n holds 1023 + n in its low mantissa bits; shifting left by 52 moves them into the exponent.
   const V t = n + V(4503599627370496.0 + 1023.0);
-  return simd::from_bits(simd::to_bits(t) << 52);
+  return simd::from_bits(simd::shift_left_52(simd::to_bits(t)));
 }
 
 }  // namespace detail
@@ -116,7 +116,7 @@ V log(const V& x) {
   const V xn = select(tiny, x * V(18014398509481984.0), x);  // × 2^54
   const B bits = simd::to_bits(xn);
   // Exponent field as a double: 2^52 + field, minus 2^52.
-  const V field = simd::from_bits((bits >> 52) | B(0x4330000000000000ULL)) - V(4503599627370496.0);
+  const V field = simd::from_bits(simd::shift_right_52(bits) | B(0x4330000000000000ULL)) - V(4503599627370496.0);
   V k = field - select(tiny, V(1023.0 + 54.0), V(1023.0));
   V m = simd::from_bits((bits & B(0x000fffffffffffffULL)) | B(0x3ff0000000000000ULL));  // in [1, 2)
   const auto high = m > V(1.41421356237309504880);
@@ -135,7 +135,7 @@ V log(const V& x) {
   const V result = k * V(kLn2Hi) - ((hfsq - (s * (hfsq + rr) + k * V(kLn2Lo))) - f);
   const V inf(std::numeric_limits<double>::infinity());
   const V nan(std::numeric_limits<double>::quiet_NaN());
-  V out = select(x == V(0.0), -inf, result);
+  V out = select(x == V(0.0), V(-std::numeric_limits<double>::infinity()), result);
   out = select(x == inf, inf, out);
   return select(simd::either(x < V(0.0), x != x), nan, out);
 }
