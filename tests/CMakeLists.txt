@@ -30,6 +30,7 @@ function(neuroevo_test name)
 endfunction()
 
 neuroevo_test(test_random)
+neuroevo_test(test_vmath)
 neuroevo_test(test_params_config)
 neuroevo_test(test_acrobot)
 neuroevo_test(test_evaluator)

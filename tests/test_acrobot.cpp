@@ -1,6 +1,7 @@
 // The Acrobot handstand tasks (SPEC §3): physics, reward, capture region, point routines, test set, trajectories.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -214,6 +215,43 @@ TEST(AcrobotTask, BatchLanesMatchSingleEpisodes) {
     }
     EXPECT_EQ(single->outcome(0), batch->outcome(static_cast<int>(i))) << "lane " << i;
   }
+}
+
+TEST(AcrobotTask, VectorLanesEqualTheScalarReferenceBitForBit) {
+  // 13 lanes (a partial last vector register at any width) from random full states, random actions: after every
+  // decision each lane's state and reward terms are the scalar decide() and reward_terms() bit for bit.
+  const auto task =
+      make_task("acrobot_swingup", {{"velocity_rule", {"all", "test"}}, {"clip_velocity", {"true", "test"}}});
+  const auto& st = task.settings();
+  Rng rng(17);
+  std::vector<Point> starts;
+  for (int k = 0; k < 13; ++k)
+    starts.push_back({{rng.uniform(0, 2 * kPi), rng.uniform(-kPi, kPi), rng.normal(0, 3), rng.normal(0, 6)}});
+  auto batch = task.start(starts);
+  std::vector<State> ref;
+  for (const auto& p : starts) ref.push_back({p.values[0], p.values[1], p.values[2], p.values[3]});
+  std::vector<int> steps(starts.size(), 0);
+  std::vector<int> actions(starts.size());
+  std::array<double, 10> info{};
+  int compared = 0;
+  while (batch->any_active()) {
+    std::vector<std::uint8_t> was(batch->active().begin(), batch->active().end());
+    for (auto& a : actions) a = static_cast<int>(rng.below(3));
+    batch->step(actions);
+    for (std::size_t i = 0; i < starts.size(); ++i) {
+      if (was[i] == 0) continue;
+      ref[i] = decide(st.physics, ref[i], static_cast<double>(actions[i] - 1));
+      const auto r = reward_terms(st.region, st.duration, ref[i], ++steps[i], st.max_steps);
+      batch->info(static_cast<int>(i), info);
+      for (std::size_t j = 0; j < 4; ++j)
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(info[j]), std::bit_cast<std::uint64_t>(ref[i][j])) << "lane " << i;
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(batch->last_reward(static_cast<int>(i))),
+                std::bit_cast<std::uint64_t>(r.reward));
+      ASSERT_EQ(info[9] != 0.0, r.in_capture);
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 13 * 50);
 }
 
 TEST(AcrobotPoints, InitialSampleFollowsPpfAndIsUniformOtherwise) {

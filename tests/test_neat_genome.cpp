@@ -2,6 +2,7 @@
 // structural mutations and the activation of hand-built networks.
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
 #include <set>
 
@@ -253,4 +254,43 @@ TEST(NeatNetwork, RecurrentLinksCarryTheLastDecision) {
   auto cs = cn.new_state();
   EXPECT_FALSE(cn.activate(cs, x, out));
   EXPECT_EQ(out[0], 0.0);
+}
+
+TEST(NeatNetwork, LockstepLanesEqualTheScalarActivationBitForBit) {
+  // Grown genomes (hidden nodes, recurrent links, disabled genes), 11 lanes with different inputs over 25 decisions:
+  // every lane of activate_batch equals activate on that lane alone.
+  Rng rng(21);
+  InnovationTracker tracker(1, 1);
+  const MutationSettings ms;
+  int checked_hidden = 0;
+  for (int g = 0; g < 12; ++g) {
+    Genome genome = Genome::minimal(4, 3, tracker, rng);
+    for (int m = 0; m < 3 * g; ++m) {
+      if (rng.bernoulli(0.4)) genome.mutate_add_node(tracker, rng);
+      if (rng.bernoulli(0.6)) genome.mutate_add_link(ms, tracker, rng);
+      if (rng.bernoulli(0.1)) genome.mutate_toggle_enable(rng);
+      genome.mutate_weights(ms, rng);
+    }
+    checked_hidden += genome.hidden();
+    const Network net(genome);
+    constexpr std::size_t kLanes = 11;
+    auto batch = net.new_batch(kLanes);
+    std::vector<Network::State> single(kLanes, net.new_state());
+    std::vector<double> in(4 * batch.padded), out(3 * batch.padded);
+    std::array<double, 4> x{};
+    std::array<double, 3> y{};
+    for (int t = 0; t < 25; ++t) {
+      for (std::size_t j = 0; j < 4; ++j)
+        for (std::size_t lane = 0; lane < kLanes; ++lane) in[j * batch.padded + lane] = rng.normal(0.0, 2.0);
+      const bool ok = net.activate_batch(batch, in.data(), out.data());
+      for (std::size_t lane = 0; lane < kLanes; ++lane) {
+        for (std::size_t j = 0; j < 4; ++j) x[j] = in[j * batch.padded + lane];
+        ASSERT_EQ(net.activate(single[lane], x, y), ok);
+        for (std::size_t k = 0; k < 3; ++k)
+          ASSERT_EQ(std::bit_cast<std::uint64_t>(y[k]), std::bit_cast<std::uint64_t>(out[k * batch.padded + lane]))
+              << "genome " << g << " decision " << t << " lane " << lane << " output " << k;
+      }
+    }
+  }
+  EXPECT_GT(checked_hidden, 20);
 }

@@ -311,6 +311,15 @@ algorithm:
   ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "t1").string(), "--threads", "1", "--quiet"}).exit_code, 0);
   ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "t2").string(), "--threads", "2", "--quiet"}).exit_code, 0);
   expect_same_run(dir / "t1", dir / "t2");
+  // Batches of one episode (every vector register one lane full) and of five: the same run.
+  for (const char* width : {"1", "5"}) {
+    const auto out = dir / (std::string("w") + width);
+    ASSERT_EQ(run_cli({"run", cfg.string(), "--out", out.string(), "--threads", "2", "--quiet", "--set",
+                       std::string("experiment.batch_width=") + width})
+                  .exit_code,
+              0);
+    expect_same_run(dir / "t1", out);
+  }
   // Stopped in the middle of level 1 (generation 7 of 10), then resumed at another thread count.
   ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "r").string(), "--stop-after", "7", "--quiet"}).exit_code,
             130);
@@ -353,6 +362,14 @@ algorithm:
   ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "t1").string(), "--threads", "1", "--quiet"}).exit_code, 0);
   ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "t2").string(), "--threads", "2", "--quiet"}).exit_code, 0);
   expect_same_run(dir / "t1", dir / "t2");
+  for (const char* width : {"1", "5"}) {
+    const auto out = dir / (std::string("w") + width);
+    ASSERT_EQ(run_cli({"run", cfg.string(), "--out", out.string(), "--threads", "2", "--quiet", "--set",
+                       std::string("experiment.batch_width=") + width})
+                  .exit_code,
+              0);
+    expect_same_run(dir / "t1", out);
+  }
   EXPECT_EQ(read_json_file(dir / "t1" / "summary.json").at("evaluations"), 8 * 40 * 12);
   ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "r").string(), "--stop-after", "5", "--quiet"}).exit_code,
             130);

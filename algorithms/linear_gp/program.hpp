@@ -7,8 +7,8 @@
 //   if (R[x] < S) R[x] ← −R[x]
 // where the source S is a register R[y] or, by the mode bit, observation y. Protected semantics: ln uses |S|; any
 // non-finite result is replaced by 0. cos, ln and exp are neuroevo/vmath.hpp's (within 2 ulp of glibc; cos of
-// |S| > 1e6 is NaN, hence 0), so that the lockstep interpreter and execute() agree bit for bit. The bid is sigmoid(R[0]); winners are compared on R[0] directly (the same
-// order, without the sigmoid's float ties).
+// |S| > 1e6 is NaN, hence 0), so that the lockstep interpreter and execute() agree bit for bit. The bid is
+// sigmoid(R[0]); winners are compared on R[0] directly (the same order, without the sigmoid's float ties).
 //
 // Intron removal: only instructions that can affect R[0] are executed (`effective()`); the results are identical.
 #include <cstdint>

@@ -5,40 +5,48 @@
 namespace neuroevo::neat {
 namespace {
 
+// All lanes of a batch start their episodes together and activate in lockstep (Network::activate_batch).
 class NeatController final : public Controller {
  public:
   NeatController(const Network& net, int lanes)
       : net_(net),
-        states_(static_cast<std::size_t>(lanes), net.new_state()),
-        input_(net.inputs()),
-        output_(net.outputs()) {}
+        state_(net.new_batch(static_cast<std::size_t>(lanes))),
+        input_(static_cast<std::size_t>(net.inputs()) * state_.padded, 0.0),
+        output_(static_cast<std::size_t>(net.outputs()) * state_.padded, 0.0) {}
 
   void act(const Observations& obs, std::span<const std::uint8_t> active, std::span<int> actions) override {
-    for (Eigen::Index i = 0; i < obs.rows(); ++i) {
-      const auto lane = static_cast<std::size_t>(i);
+    activate(obs);
+    for (std::size_t lane = 0; lane < state_.lanes; ++lane) {
       if (active[lane] == 0) continue;
-      for (int j = 0; j < net_.inputs(); ++j) input_[static_cast<std::size_t>(j)] = obs(i, j);
-      net_.activate(states_[lane], input_, output_);
       std::size_t best = 0;
-      for (std::size_t k = 1; k < output_.size(); ++k)
-        if (output_[k] > output_[best]) best = k;
+      for (std::size_t k = 1; k < static_cast<std::size_t>(net_.outputs()); ++k)
+        if (out(k, lane) > out(best, lane)) best = k;
       actions[lane] = static_cast<int>(best);
     }
   }
 
   void act_continuous(const Observations& obs, std::span<const std::uint8_t> active, Observations& outputs) override {
-    for (Eigen::Index i = 0; i < obs.rows(); ++i) {
-      const auto lane = static_cast<std::size_t>(i);
+    activate(obs);
+    for (std::size_t lane = 0; lane < state_.lanes; ++lane) {
       if (active[lane] == 0) continue;
-      for (int j = 0; j < net_.inputs(); ++j) input_[static_cast<std::size_t>(j)] = obs(i, j);
-      net_.activate(states_[lane], input_, output_);
-      for (int k = 0; k < net_.outputs(); ++k) outputs(i, k) = output_[static_cast<std::size_t>(k)];
+      for (int k = 0; k < net_.outputs(); ++k)
+        outputs(static_cast<Eigen::Index>(lane), k) = out(static_cast<std::size_t>(k), lane);
     }
   }
 
  private:
+  // Every lane advances, finished ones included: their values are never read again, and keeping all lanes in step
+  // is what lets them share one set of active-node flags.
+  void activate(const Observations& obs) {
+    for (int j = 0; j < net_.inputs(); ++j)
+      for (std::size_t lane = 0; lane < state_.lanes; ++lane)
+        input_[static_cast<std::size_t>(j) * state_.padded + lane] = obs(static_cast<Eigen::Index>(lane), j);
+    net_.activate_batch(state_, input_.data(), output_.data());
+  }
+  double out(std::size_t k, std::size_t lane) const { return output_[k * state_.padded + lane]; }
+
   const Network& net_;
-  std::vector<Network::State> states_;
+  Network::BatchState state_;
   std::vector<double> input_;
   std::vector<double> output_;
 };

@@ -7,14 +7,21 @@
 // new activation at once. A decision runs one pass, and further passes only while some output has never been
 // activated (at most 20, NEAT's abort count). State persists across decisions, so recurrent links carry the
 // previous decision's activations; `reset` starts an episode.
+//
+// Lockstep batches (SPEC §8): `activate_batch` runs one decision for many episodes of the same network at once, node
+// activations stored node-major across padded lanes and each link applied to all lanes, simd::kWidth at a time.
+// Which nodes are active depends only on the topology and the number of passes so far, never on the inputs, so
+// episodes that start together share the flags. Each lane's outputs equal `activate` on its inputs bit for bit.
 #include <span>
 #include <vector>
 
 #include "genome.hpp"
+#include "neuroevo/simd.hpp"
 
 namespace neuroevo::neat {
 
 double steepened_sigmoid(double x);
+simd::Batch steepened_sigmoid(const simd::Batch& x);
 
 class Network {
  public:
@@ -34,6 +41,18 @@ class Network {
   // One decision: loads `input` (inputs() values), activates, writes outputs() values. Returns false when some
   // output could not be reached within the abort count (it then reads 0).
   bool activate(State& s, std::span<const double> input, std::span<double> output) const;
+
+  struct BatchState {
+    std::size_t lanes = 0, padded = 0;
+    std::vector<double> activation;    // size() × padded, node-major
+    std::vector<std::uint8_t> active;  // per node, shared by all lanes
+    std::vector<double> sum;
+    std::vector<std::uint8_t> reached;
+  };
+  BatchState new_batch(std::size_t lanes) const;
+  // One decision for every lane: `input` holds inputs() columns of `padded` values (column j = input j of each
+  // lane), `output` receives outputs() columns of `padded` values. Returns false as `activate` does.
+  bool activate_batch(BatchState& s, const double* input, double* output) const;
 
  private:
   struct Link {

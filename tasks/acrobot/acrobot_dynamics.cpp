@@ -7,8 +7,12 @@
 namespace neuroevo::acrobot {
 namespace {
 
-kernel::StateV<double> to_v(const State& s) { return {s[0], s[1], s[2], s[3]}; }
-State from_v(const kernel::StateV<double>& s) { return {s.th1, s.th2, s.w1, s.w2}; }
+kernel::StateV<double> to_v(const State& s) {
+  return {s[0], s[1], s[2], s[3]};
+}
+State from_v(const kernel::StateV<double>& s) {
+  return {s.th1, s.th2, s.w1, s.w2};
+}
 
 }  // namespace
 
@@ -37,8 +41,14 @@ double energy(const Physics& p, const State& s) {
   return kinetic + p.g * (p.m1 * y1 + p.m2 * y2);
 }
 
-double wrap_0_2pi(double a) { return kernel::wrap_0_2pi(a); }
-double wrap_pi(double a) { return kernel::wrap_pi(a); }
-double angular_distance(double a, double b) { return kernel::angular_distance(a, b); }
+double wrap_0_2pi(double a) {
+  return kernel::wrap_0_2pi(a);
+}
+double wrap_pi(double a) {
+  return kernel::wrap_pi(a);
+}
+double angular_distance(double a, double b) {
+  return kernel::angular_distance(a, b);
+}
 
 }  // namespace neuroevo::acrobot

@@ -20,11 +20,11 @@ struct StateV {
 
 // The constant parts of the equations of motion, folded once per batch.
 struct Coefficients {
-  double d1_const, d1_cos;   // d1 = d1_const + d1_cos·cos θ2
-  double d2_const, d2_cos;   // d2 = d2_const + d2_cos·cos θ2
-  double h;                  // m2·l1·lc2 (the Coriolis / centrifugal factor)
-  double g1, g2;             // (m1·lc1 + m2·l1)·g and m2·lc2·g
-  double a2_den;             // m2·lc2² + I2
+  double d1_const, d1_cos;  // d1 = d1_const + d1_cos·cos θ2
+  double d2_const, d2_cos;  // d2 = d2_const + d2_cos·cos θ2
+  double h;                 // m2·l1·lc2 (the Coriolis / centrifugal factor)
+  double g1, g2;            // (m1·lc1 + m2·l1)·g and m2·lc2·g
+  double a2_den;            // m2·lc2² + I2
   explicit Coefficients(const Physics& p)
       : d1_const(p.m1 * p.lc1 * p.lc1 + p.m2 * (p.l1 * p.l1 + p.lc2 * p.lc2) + p.i1 + p.i2),
         d1_cos(2.0 * p.m2 * p.l1 * p.lc2),
@@ -41,7 +41,8 @@ struct Coefficients {
 //   φ2 = m2 lc2 g cos(θ1 + θ2)
 //   φ1 = −m2 l1 lc2 θ̇2² sin θ2 − 2 m2 l1 lc2 θ̇2 θ̇1 sin θ2 + (m1 lc1 + m2 l1) g cos θ1 + φ2
 //   θ̈2 = (τ + d2/d1 φ1 − m2 l1 lc2 θ̇1² sin θ2 − φ2) / (m2 lc2² + I2 − d2²/d1)      θ̈1 = −(d2 θ̈2 + φ1) / d1
-// Negation is simd::neg (a sign flip on both paths). cos(θ1 + θ2) comes from the angle-sum identity, so one sincos per angle serves all three terms.
+// Negation is simd::neg (a sign flip on both paths). cos(θ1 + θ2) comes from the angle-sum identity, so one sincos per
+// angle serves all three terms.
 template <class V>
 StateV<V> derivatives(const Coefficients& k, const StateV<V>& s, const V& tau) {
   V s1, c1, s2, c2;
@@ -133,8 +134,8 @@ RewardV<V> reward_terms(const CaptureRegion& region, DurationReward duration, co
   const V v1 = simd::abs(s.w1), v2 = simd::abs(s.w2);
   const V limit(region.velocity_limit), vtol(region.velocity_tolerance);
   const auto too_fast = simd::either(v1 > limit, v2 > limit);
-  const auto small = region.velocity_rule == VelocityRule::Any ? simd::either(v1 < vtol, v2 < vtol)
-                                                               : simd::both(v1 < vtol, v2 < vtol);
+  const auto small =
+      region.velocity_rule == VelocityRule::Any ? simd::either(v1 < vtol, v2 < vtol) : simd::both(v1 < vtol, v2 < vtol);
   const V partial = (V(2.0) * limit - v1 - v2) / (V(2.0) * limit);
   r.fv = select(simd::either(simd::negate(in_window), too_fast), zero, select(small, one, partial));
   // Eq. 4 (SPEC §3 F_d: a faster arrival scores more unless as_printed)

@@ -86,8 +86,8 @@ class AcrobotBatch final : public EpisodeBatch {
 
   void info(int lane, std::span<double> out) const override {
     const auto u = static_cast<std::size_t>(lane);
-    const std::array<double, 10> v{column(0)[u],   column(1)[u],  column(2)[u],    column(3)[u],
-                                   column(kTau)[u], column(kFp)[u], column(kFv)[u], column(kFd)[u],
+    const std::array<double, 10> v{column(0)[u],     column(1)[u],       column(2)[u],   column(3)[u],
+                                   column(kTau)[u],  column(kFp)[u],     column(kFv)[u], column(kFd)[u],
                                    column(kBest)[u], column(kCapture)[u]};
     std::copy_n(v.begin(), std::min(out.size(), v.size()), out.begin());
   }
@@ -102,7 +102,7 @@ class AcrobotBatch final : public EpisodeBatch {
   template <class V>
   void advance(std::size_t b) {
     const V live = simd::load<V>(column(kLive) + b);
-    const auto running = live != V(0.0);
+    const auto running = live > V(0.0);
     if (!simd::any(running)) return;
     const kernel::StateV<V> before{simd::load<V>(column(0) + b), simd::load<V>(column(1) + b),
                                    simd::load<V>(column(2) + b), simd::load<V>(column(3) + b)};

@@ -12,8 +12,8 @@ bool CaptureRegion::in_position(const State& s) const {
 }
 
 RewardTerms reward_terms(const CaptureRegion& region, DurationReward duration, const State& s, int ts, int d_max) {
-  const auto r = kernel::reward_terms<double>(region, duration, {s[0], s[1], s[2], s[3]}, static_cast<double>(ts),
-                                              d_max);
+  const auto r =
+      kernel::reward_terms<double>(region, duration, {s[0], s[1], s[2], s[3]}, static_cast<double>(ts), d_max);
   return {r.fp, r.fv, r.fd, r.reward, r.in_capture};
 }
 

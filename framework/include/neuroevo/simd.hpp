@@ -41,30 +41,73 @@ template <class V>
 using BitsOf = typename Lane<V>::bits;
 
 // Selection and mask logic.
-inline double select(bool m, double a, double b) { return m ? a : b; }
-inline Batch select(const Mask& m, const Batch& a, const Batch& b) { return xsimd::select(m, a, b); }
-inline bool both(bool a, bool b) { return a && b; }
-inline Mask both(const Mask& a, const Mask& b) { return a & b; }
-inline bool either(bool a, bool b) { return a || b; }
-inline Mask either(const Mask& a, const Mask& b) { return a | b; }
-inline bool negate(bool a) { return !a; }
-inline Mask negate(const Mask& a) { return ~a; }
-inline bool any(bool a) { return a; }
-inline bool any(const Mask& a) { return xsimd::any(a); }
+inline double select(bool m, double a, double b) {
+  return m ? a : b;
+}
+inline Batch select(const Mask& m, const Batch& a, const Batch& b) {
+  return xsimd::select(m, a, b);
+}
+inline bool both(bool a, bool b) {
+  return a && b;
+}
+inline Mask both(const Mask& a, const Mask& b) {
+  return a & b;
+}
+inline bool either(bool a, bool b) {
+  return a || b;
+}
+inline Mask either(const Mask& a, const Mask& b) {
+  return a | b;
+}
+inline bool negate(bool a) {
+  return !a;
+}
+inline Mask negate(const Mask& a) {
+  return ~a;
+}
+inline bool any(bool a) {
+  return a;
+}
+inline bool any(const Mask& a) {
+  return xsimd::any(a);
+}
+
+// NaN test. (Not `x != x`: xsimd 8.1's AVX-512 != is an ordered comparison, false for NaN.) Kernels compare with
+// ==, <, <=, >, >= only, which are ordered on both paths.
+template <class V>
+MaskOf<V> is_nan(const V& x) {
+  return negate(x == x);
+}
 
 // Bit patterns.
-inline std::uint64_t to_bits(double x) { return std::bit_cast<std::uint64_t>(x); }
-inline Bits to_bits(const Batch& x) { return xsimd::bitwise_cast<Bits>(x); }
-inline double from_bits(std::uint64_t b) { return std::bit_cast<double>(b); }
-inline Batch from_bits(const Bits& b) { return xsimd::bitwise_cast<Batch>(b); }
+inline std::uint64_t to_bits(double x) {
+  return std::bit_cast<std::uint64_t>(x);
+}
+inline Bits to_bits(const Batch& x) {
+  return xsimd::bitwise_cast<Bits>(x);
+}
+inline double from_bits(std::uint64_t b) {
+  return std::bit_cast<double>(b);
+}
+inline Batch from_bits(const Bits& b) {
+  return xsimd::bitwise_cast<Batch>(b);
+}
 
 // −x by flipping the sign bit (xsimd 8.1's AVX-512 negation computes 0 − x, which turns −0 into +0).
-inline double neg(double x) { return -x; }
-inline Batch neg(const Batch& x) { return from_bits(to_bits(x) ^ Bits(1ULL << 63)); }
+inline double neg(double x) {
+  return -x;
+}
+inline Batch neg(const Batch& x) {
+  return from_bits(to_bits(x) ^ Bits(1ULL << 63));
+}
 
 // |x|, exact.
-inline double abs(double x) { return std::bit_cast<double>(std::bit_cast<std::uint64_t>(x) & ~(1ULL << 63)); }
-inline Batch abs(const Batch& x) { return xsimd::abs(x); }
+inline double abs(double x) {
+  return std::bit_cast<double>(std::bit_cast<std::uint64_t>(x) & ~(1ULL << 63));
+}
+inline Batch abs(const Batch& x) {
+  return xsimd::abs(x);
+}
 // min/max with one NaN rule for both paths: min(a, b) = b < a ? b : a.
 template <class V>
 V min(const V& a, const V& b) {
@@ -94,10 +137,18 @@ MaskOf<V> is_finite(const V& x) {
 
 // Shifts of bit patterns by 52 (the width of a double's mantissa field). The batch form shifts by a vector of counts:
 // GCC 12's immediate-count AVX-512 shift intrinsics trip -Wuninitialized inside its own headers (GCC PR 105593).
-inline std::uint64_t shift_left_52(std::uint64_t b) { return b << 52; }
-inline Bits shift_left_52(const Bits& b) { return b << Bits(52); }
-inline std::uint64_t shift_right_52(std::uint64_t b) { return b >> 52; }
-inline Bits shift_right_52(const Bits& b) { return b >> Bits(52); }
+inline std::uint64_t shift_left_52(std::uint64_t b) {
+  return b << 52;
+}
+inline Bits shift_left_52(const Bits& b) {
+  return b << Bits(52);
+}
+inline std::uint64_t shift_right_52(std::uint64_t b) {
+  return b >> 52;
+}
+inline Bits shift_right_52(const Bits& b) {
+  return b >> Bits(52);
+}
 
 // Loads and stores of one V: kWidth consecutive lanes, or one lane on the scalar path.
 template <class V>
@@ -108,14 +159,20 @@ V load(const double* p) {
     return V::load_unaligned(p);
   }
 }
-inline void store(double* p, double v) { *p = v; }
-inline void store(double* p, const Batch& v) { v.store_unaligned(p); }
+inline void store(double* p, double v) {
+  *p = v;
+}
+inline void store(double* p, const Batch& v) {
+  v.store_unaligned(p);
+}
 
 // Lanes processed per step of a kernel over V.
 template <class V>
 inline constexpr std::size_t width_of = std::is_same_v<V, double> ? 1 : kWidth;
 
 // The architecture xsimd compiled the vector path for ("avx512bw", "avx2", "sse2", ...).
-inline const char* arch_name() { return xsimd::default_arch::name(); }
+inline const char* arch_name() {
+  return xsimd::default_arch::name();
+}
 
 }  // namespace neuroevo::simd

@@ -128,8 +128,9 @@ V log(const V& x) {
   const V z = s * s;
   const V w = z * z;
   const V t1 = w * (V(3.999999999940941908e-01) + w * (V(2.222219843214978396e-01) + w * V(1.531383769920937332e-01)));
-  const V t2 = z * (V(6.666666666666735130e-01) +
-                    w * (V(2.857142874366239149e-01) + w * (V(1.818357216161805012e-01) + w * V(1.479819860511658591e-01))));
+  const V t2 =
+      z * (V(6.666666666666735130e-01) +
+           w * (V(2.857142874366239149e-01) + w * (V(1.818357216161805012e-01) + w * V(1.479819860511658591e-01))));
   const V rr = t2 + t1;
   const V hfsq = V(0.5) * f * f;
   const V result = k * V(kLn2Hi) - ((hfsq - (s * (hfsq + rr) + k * V(kLn2Lo))) - f);
@@ -137,7 +138,7 @@ V log(const V& x) {
   const V nan(std::numeric_limits<double>::quiet_NaN());
   V out = select(x == V(0.0), V(-std::numeric_limits<double>::infinity()), result);
   out = select(x == inf, inf, out);
-  return select(simd::either(x < V(0.0), x != x), nan, out);
+  return select(simd::either(x < V(0.0), simd::is_nan(x)), nan, out);
 }
 
 }  // namespace neuroevo::vm

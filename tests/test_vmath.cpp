@@ -1,0 +1,119 @@
+// neuroevo/vmath.hpp and simd.hpp: accuracy against glibc, bit-identical scalar and vector lanes, special values.
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "neuroevo/random.hpp"
+#include "neuroevo/vmath.hpp"
+
+using namespace neuroevo;
+
+namespace {
+
+// |a − b| in units in the last place of b.
+double ulps(double a, double b) {
+  if (a == b || (std::isnan(a) && std::isnan(b))) return 0.0;
+  const double ulp = std::nextafter(std::abs(b), std::numeric_limits<double>::infinity()) - std::abs(b);
+  return std::abs(a - b) / ulp;
+}
+
+struct Case {
+  const char* name;
+  double lo, hi;
+  double (*ours)(const double&);
+  double (*libm)(double);
+  simd::Batch (*vector)(const simd::Batch&);
+};
+
+const std::vector<Case> kCases{
+    {"sin", -10.0, 10.0, vm::sin<double>, [](double x) { return std::sin(x); }, vm::sin<simd::Batch>},
+    {"cos", -10.0, 10.0, vm::cos<double>, [](double x) { return std::cos(x); }, vm::cos<simd::Batch>},
+    {"sin", -1e6, 1e6, vm::sin<double>, [](double x) { return std::sin(x); }, vm::sin<simd::Batch>},
+    {"cos", -1e6, 1e6, vm::cos<double>, [](double x) { return std::cos(x); }, vm::cos<simd::Batch>},
+    {"exp", -745.0, 709.7, vm::exp<double>, [](double x) { return std::exp(x); }, vm::exp<simd::Batch>},
+    {"exp", -2.0, 2.0, vm::exp<double>, [](double x) { return std::exp(x); }, vm::exp<simd::Batch>},
+    {"log", 1e-300, 1e300, vm::log<double>, [](double x) { return std::log(x); }, vm::log<simd::Batch>},
+    {"log", 0.0, 4.0, vm::log<double>, [](double x) { return std::log(x); }, vm::log<simd::Batch>},
+    {"log", 1e-320, 1e-308, vm::log<double>, [](double x) { return std::log(x); }, vm::log<simd::Batch>},
+};
+
+}  // namespace
+
+TEST(Vmath, WithinTwoUlpOfGlibcOnTheirDomains) {
+  Rng rng(5);
+  for (const auto& c : kCases) {
+    double worst = 0.0;
+    for (int i = 0; i < 200000; ++i) {
+      const double x = rng.uniform(c.lo, c.hi);
+      worst = std::max(worst, ulps(c.ours(x), c.libm(x)));
+    }
+    EXPECT_LE(worst, 2.0) << c.name << " on [" << c.lo << ", " << c.hi << "]";
+  }
+}
+
+TEST(Vmath, EveryVectorLaneEqualsTheScalarFunctionBitForBit) {
+  Rng rng(6);
+  std::vector<double> in(simd::kWidth), out(simd::kWidth);
+  const double specials[] = {0.0, -0.0, 1e-310, -1e-310, 1e6, -1e6, 1.5e6, 710.0, -746.0,
+                             std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+                             std::numeric_limits<double>::quiet_NaN()};
+  for (const auto& c : kCases) {
+    for (int i = 0; i < 20000; ++i) {
+      for (std::size_t k = 0; k < simd::kWidth; ++k)
+        in[k] = (i + k) % 97 == 0 ? specials[(i + k) % std::size(specials)] : rng.uniform(c.lo, c.hi);
+      simd::store(out.data(), c.vector(simd::load<simd::Batch>(in.data())));
+      for (std::size_t k = 0; k < simd::kWidth; ++k)
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(out[k]), std::bit_cast<std::uint64_t>(c.ours(in[k])))
+            << c.name << "(" << in[k] << ") in lane " << k;
+    }
+  }
+}
+
+TEST(Vmath, DomainsAndSpecialValues) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(vm::sin(0.0), 0.0);
+  EXPECT_EQ(vm::cos(0.0), 1.0);
+  EXPECT_NEAR(vm::sin(1e6), std::sin(1e6), 1e-15);
+  EXPECT_TRUE(std::isnan(vm::sin(1.000001e6)));  // outside the reduction's domain
+  EXPECT_TRUE(std::isnan(vm::cos(inf)));
+  EXPECT_TRUE(std::isnan(vm::cos(std::nan(""))));
+  EXPECT_EQ(vm::exp(0.0), 1.0);
+  EXPECT_EQ(vm::exp(709.79), inf);
+  EXPECT_EQ(vm::exp(-inf), 0.0);
+  EXPECT_EQ(vm::exp(-745.2), 0.0);
+  EXPECT_EQ(vm::exp(-745.1), std::exp(-745.1));  // the smallest subnormal
+  EXPECT_EQ(vm::exp(inf), inf);
+  EXPECT_EQ(vm::log(1.0), 0.0);
+  EXPECT_EQ(vm::log(0.0), -inf);
+  EXPECT_EQ(vm::log(inf), inf);
+  EXPECT_TRUE(std::isnan(vm::log(-1.0)));
+  EXPECT_EQ(vm::log(5e-324), std::log(5e-324));
+  // sin(k·π/2) lands on the right quadrant for many k.
+  for (int k = -40; k <= 40; ++k) {
+    const double x = k * (std::acos(-1.0) / 2.0);
+    EXPECT_NEAR(vm::sin(x), std::sin(x), 1e-15) << k;
+    EXPECT_NEAR(vm::cos(x), std::cos(x), 1e-15) << k;
+  }
+}
+
+TEST(Simd, HelpersAgreeOnSignedZerosAndNaNs) {
+  // neg flips the sign bit on both paths (−0 stays distinct from +0); min/max share one NaN rule.
+  const simd::Batch z(0.0);
+  std::vector<double> out(simd::kWidth);
+  simd::store(out.data(), simd::neg(z));
+  EXPECT_TRUE(std::signbit(out[0]));
+  EXPECT_TRUE(std::signbit(simd::neg(0.0)));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  simd::store(out.data(), simd::min(simd::Batch(nan), simd::Batch(1.0)));
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(out[0]), std::bit_cast<std::uint64_t>(simd::min(nan, 1.0)));
+  simd::store(out.data(), simd::max(simd::Batch(1.0), simd::Batch(nan)));
+  EXPECT_EQ(std::bit_cast<std::uint64_t>(out[0]), std::bit_cast<std::uint64_t>(simd::max(1.0, nan)));
+  EXPECT_EQ(simd::floor(-2.5), -3.0);
+  EXPECT_EQ(simd::floor(2.0), 2.0);
+  EXPECT_EQ(simd::round_even(2.5), 2.0);
+  EXPECT_FALSE(simd::is_finite(std::numeric_limits<double>::infinity()));
+  EXPECT_TRUE(simd::is_finite(1e308));
+}
