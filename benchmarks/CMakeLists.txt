@@ -7,3 +7,12 @@ neuroevo_link_builtins(bench_acrobot)
 add_executable(bench_evaluator bench_evaluator.cpp)
 target_link_libraries(bench_evaluator PRIVATE neuroevo::framework benchmark::benchmark neuroevo_warnings)
 neuroevo_link_builtins(bench_evaluator)
+
+add_executable(bench_programs bench_programs.cpp)
+target_link_libraries(bench_programs PRIVATE neuroevo::framework benchmark::benchmark neuroevo_warnings)
+neuroevo_link_builtins(bench_programs)
+
+add_executable(bench_generations bench_generations.cpp)
+target_link_libraries(bench_generations PRIVATE neuroevo::framework benchmark::benchmark neuroevo_warnings)
+target_compile_definitions(bench_generations PRIVATE NEUROEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+neuroevo_link_builtins(bench_generations)

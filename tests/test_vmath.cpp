@@ -57,8 +57,17 @@ TEST(Vmath, WithinTwoUlpOfGlibcOnTheirDomains) {
 TEST(Vmath, EveryVectorLaneEqualsTheScalarFunctionBitForBit) {
   Rng rng(6);
   std::vector<double> in(simd::kWidth), out(simd::kWidth);
-  const double specials[] = {0.0, -0.0, 1e-310, -1e-310, 1e6, -1e6, 1.5e6, 710.0, -746.0,
-                             std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+  const double specials[] = {0.0,
+                             -0.0,
+                             1e-310,
+                             -1e-310,
+                             1e6,
+                             -1e6,
+                             1.5e6,
+                             710.0,
+                             -746.0,
+                             std::numeric_limits<double>::infinity(),
+                             -std::numeric_limits<double>::infinity(),
                              std::numeric_limits<double>::quiet_NaN()};
   for (const auto& c : kCases) {
     for (int i = 0; i < 20000; ++i) {

@@ -1,6 +1,7 @@
 #include "program.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "neuroevo/errors.hpp"
@@ -47,8 +48,8 @@ V apply(Op op, const V& x, const V& s) {
   return simd::select(simd::is_finite(r), r, V(0.0));  // protected semantics (SPEC §4)
 }
 
-double run(const std::vector<Instruction>& code, int registers, std::span<const double> input) {
-  std::vector<double> r(static_cast<std::size_t>(registers), 0.0);
+double run(const std::vector<Instruction>& code, std::span<const double> input) {
+  std::array<double, kMaxRegisters> r{};  // every register index is below registers() ≤ kMaxRegisters
   const auto n_in = input.size();
   for (const auto& ins : code) {
     const double s = ins.from_input ? input[ins.src % n_in] : r[ins.src];
@@ -60,6 +61,8 @@ double run(const std::vector<Instruction>& code, int registers, std::span<const 
 }  // namespace
 
 Program::Program(std::vector<Instruction> code, int registers) : code_(std::move(code)), registers_(registers) {
+  if (registers < 1 || registers > kMaxRegisters)
+    throw UsageError("linear GP program: registers must be in [1, " + std::to_string(kMaxRegisters) + "]");
   analyse();
 }
 
@@ -165,7 +168,7 @@ Program Program::from_json(const nlohmann::json& j, int registers) {
 }
 
 double execute(const Program& p, std::span<const double> input, bool skip_introns) {
-  return run(skip_introns ? p.effective() : p.code(), p.registers(), input);
+  return run(skip_introns ? p.effective() : p.code(), input);
 }
 
 void gather(const Observations& obs, std::span<const int> lanes, Scratch& scratch) {

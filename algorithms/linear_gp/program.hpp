@@ -24,6 +24,7 @@ namespace neuroevo::lgp {
 
 enum class Op : std::uint8_t { Add, Sub, Mul, Div, Cos, Log, Exp, CondNegate };
 inline constexpr int kNumOps = 8;
+inline constexpr int kMaxRegisters = 64;
 
 struct Instruction {
   Op op = Op::Add;
