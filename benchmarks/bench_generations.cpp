@@ -36,7 +36,9 @@ void generations(benchmark::State& state, const char* config) {
 
 }  // namespace
 
-static void BM_SbbGeneration(benchmark::State& state) { generations(state, "configs/paper/acrobot_swingup_sbb.yaml"); }
+static void BM_SbbGeneration(benchmark::State& state) {
+  generations(state, "configs/paper/acrobot_swingup_sbb.yaml");
+}
 // A fixed number of generations, so that 1 and 2 threads do exactly the same work and the ratio of their times is
 // the parallel speed-up.
 BENCHMARK(BM_SbbGeneration)

@@ -81,7 +81,8 @@ ParamSchema make_experiment_schema() {
       .add_int("runs", 1, 1, 10000, "Independent runs; run i uses seed + i and writes into run-NNN/.")
       .add_int("threads", 0, 0, 1024, "Worker threads for evaluation (0 = all cores). Never changes a result.")
       .add_string("output", "", "Output folder (default results/<name>).")
-      .add_int("checkpoint_every", 10, 1, 1000000, "Write a checkpoint every this many generations.")
+      .add_int("checkpoint_every", 50, 1, 1000000,
+               "Write a checkpoint every this many generations (and always at the end, on Ctrl-C and --stop-after).")
       .add_int("progress_every", 10, 1, 1000000,
                "Without a terminal, print a progress line every this many generations.")
       .add_int("batch_width", 64, 1, 4096, "Episodes advanced in lockstep per batch. Never changes a result.");

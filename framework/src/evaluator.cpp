@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <set>
+#include <stdexcept>
+#include <string>
 
+#include <oneapi/tbb/blocked_range.h>
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
 
@@ -25,67 +28,83 @@ Evaluator::~Evaluator() = default;
 OutcomeTable Evaluator::evaluate(std::span<const Candidate> candidates, std::span<const IdentifiedPoint> points) {
   OutcomeTable table{candidates.size(), points.size(), std::vector<Outcome>(candidates.size() * points.size())};
 
-  // One job = the episodes one policy still needs, run as lockstep batches of at most batch_width_ lanes.
+  // Per candidate: the points it still needs (new ids), and among them the distinct values without a cached outcome,
+  // which need episodes. Candidates own disjoint caches, so this bookkeeping runs in parallel like the episodes.
   struct Job {
-    std::size_t candidate;
-    std::vector<Point> points;
+    PolicyCache* cache = nullptr;
+    std::vector<std::size_t> fresh;  // indices k of points new to this candidate, in request order
+    std::vector<Point> points;       // values to simulate
     std::vector<Outcome> outcomes;
   };
-  std::vector<Job> jobs;
-  // Pairs computed in this call, in request order, for `evaluations` and `evaluations_to_solve`.
-  std::vector<std::pair<std::size_t, std::size_t>> fresh;
-
+  std::vector<Job> jobs(candidates.size());
+  std::set<std::uint64_t> ids;
   for (std::size_t c = 0; c < candidates.size(); ++c) {
-    auto& cache = cache_[candidates[c].id];
-    std::set<Point> scheduled;
-    Job job{c, {}, {}};
-    for (std::size_t k = 0; k < points.size(); ++k) {
-      if (cache.by_point_id.contains(points[k].id)) continue;
-      fresh.emplace_back(c, k);
-      const Point& value = points[k].point;
-      if (!cache.by_value.contains(value) && scheduled.insert(value).second) job.points.push_back(value);
-    }
-    if (!job.points.empty()) jobs.push_back(std::move(job));
+    if (!ids.insert(candidates[c].id).second)
+      throw std::invalid_argument("Evaluator::evaluate: candidate id " + std::to_string(candidates[c].id) +
+                                  " appears twice in one request");
+    jobs[c].cache = &cache_[candidates[c].id];
   }
 
-  // Split big jobs so that two threads share the work of a single policy on many points too.
-  std::vector<std::pair<std::size_t, std::size_t>> pieces;  // (job, first point)
-  for (std::size_t j = 0; j < jobs.size(); ++j) {
-    jobs[j].outcomes.resize(jobs[j].points.size());
-    for (std::size_t first = 0; first < jobs[j].points.size(); first += static_cast<std::size_t>(batch_width_))
-      pieces.emplace_back(j, first);
-  }
   arena_->arena.execute([&] {
-    tbb::parallel_for(std::size_t{0}, pieces.size(), [&](std::size_t p) {
-      auto& job = jobs[pieces[p].first];
-      const std::size_t first = pieces[p].second;
-      const std::size_t n = std::min(static_cast<std::size_t>(batch_width_), job.points.size() - first);
-      const auto outcomes = run_episodes(task_, *candidates[job.candidate].policy,
-                                         std::span<const Point>(job.points).subspan(first, n), batch_width_);
-      std::copy(outcomes.begin(), outcomes.end(), job.outcomes.begin() + static_cast<std::ptrdiff_t>(first));
+    tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t c) {
+      Job& job = jobs[c];
+      std::set<Point> scheduled;
+      for (std::size_t k = 0; k < points.size(); ++k) {
+        if (job.cache->by_point_id.contains(points[k].id)) continue;
+        job.fresh.push_back(k);
+        const Point& value = points[k].point;
+        if (!job.cache->by_value.contains(value) && scheduled.insert(value).second) job.points.push_back(value);
+      }
+      job.outcomes.resize(job.points.size());
+    });
+
+    // Episodes in pieces of at most batch_width_ lanes, so that two threads share the work of one policy too. The
+    // widest pieces go first and each piece is a task of its own, so that the threads finish close together.
+    std::vector<std::pair<std::size_t, std::size_t>> pieces;  // (candidate, first point)
+    for (std::size_t c = 0; c < jobs.size(); ++c)
+      for (std::size_t first = 0; first < jobs[c].points.size(); first += static_cast<std::size_t>(batch_width_))
+        pieces.emplace_back(c, first);
+    const auto width = static_cast<std::size_t>(batch_width_);
+    auto lanes = [&](const std::pair<std::size_t, std::size_t>& piece) {
+      return std::min(width, jobs[piece.first].points.size() - piece.second);
+    };
+    std::stable_sort(pieces.begin(), pieces.end(), [&](const auto& x, const auto& y) { return lanes(x) > lanes(y); });
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, pieces.size(), 1),
+        [&](const tbb::blocked_range<std::size_t>& range) {
+          for (std::size_t p = range.begin(); p != range.end(); ++p) {
+            const auto [c, first] = pieces[p];
+            auto& job = jobs[c];
+            const auto outcomes =
+                run_episodes(task_, *candidates[c].policy,
+                             std::span<const Point>(job.points).subspan(first, lanes(pieces[p])), batch_width_);
+            std::copy(outcomes.begin(), outcomes.end(), job.outcomes.begin() + static_cast<std::ptrdiff_t>(first));
+          }
+        },
+        tbb::simple_partitioner());
+
+    tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t c) {
+      Job& job = jobs[c];
+      for (std::size_t i = 0; i < job.points.size(); ++i) job.cache->by_value.emplace(job.points[i], job.outcomes[i]);
+      for (const std::size_t k : job.fresh)
+        job.cache->by_point_id.emplace(points[k].id, job.cache->by_value.at(points[k].point));
+      for (std::size_t k = 0; k < points.size(); ++k)
+        table.outcomes[c * points.size() + k] = job.cache->by_point_id.at(points[k].id);
     });
   });
 
-  for (const auto& job : jobs) {
-    auto& cache = cache_[candidates[job.candidate].id];
-    for (std::size_t i = 0; i < job.points.size(); ++i) {
-      cache.by_value.emplace(job.points[i], job.outcomes[i]);
+  // Counters in request order (candidate-major), whatever the thread count.
+  for (std::size_t c = 0; c < jobs.size(); ++c) {
+    for (const auto& o : jobs[c].outcomes) {
       ++counts_.episodes;
-      counts_.simulation_steps += static_cast<std::uint64_t>(job.outcomes[i].steps);
+      counts_.simulation_steps += static_cast<std::uint64_t>(o.steps);
     }
-  }
-  for (const auto& [c, k] : fresh) {
-    auto& cache = cache_[candidates[c].id];
-    const Outcome& o = cache.by_value.at(points[k].point);
-    cache.by_point_id.emplace(points[k].id, o);
-    ++counts_.evaluations;
-    if (!counts_.evaluations_to_solve && success_point_ && o.solved && points[k].point == *success_point_)
-      counts_.evaluations_to_solve = counts_.evaluations;
-  }
-  for (std::size_t c = 0; c < candidates.size(); ++c) {
-    const auto& cache = cache_.at(candidates[c].id);
-    for (std::size_t k = 0; k < points.size(); ++k)
-      table.outcomes[c * points.size() + k] = cache.by_point_id.at(points[k].id);
+    for (const std::size_t k : jobs[c].fresh) {
+      ++counts_.evaluations;
+      const Outcome& o = table.outcomes[c * points.size() + k];
+      if (!counts_.evaluations_to_solve && success_point_ && o.solved && points[k].point == *success_point_)
+        counts_.evaluations_to_solve = counts_.evaluations;
+    }
   }
   return table;
 }
@@ -103,10 +122,15 @@ void Evaluator::retain(std::span<const std::uint64_t> live_policies, std::span<c
     point_values.insert(p.point);
   }
   std::erase_if(cache_, [&](const auto& entry) { return !policies.contains(entry.first); });
-  for (auto& [id, cache] : cache_) {
-    std::erase_if(cache.by_point_id, [&](const auto& e) { return !point_ids.contains(e.first); });
-    std::erase_if(cache.by_value, [&](const auto& e) { return !point_values.contains(e.first); });
-  }
+  std::vector<PolicyCache*> caches;
+  caches.reserve(cache_.size());
+  for (auto& entry : cache_) caches.push_back(&entry.second);
+  arena_->arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, caches.size(), [&](std::size_t i) {
+      std::erase_if(caches[i]->by_point_id, [&](const auto& e) { return !point_ids.contains(e.first); });
+      std::erase_if(caches[i]->by_value, [&](const auto& e) { return !point_values.contains(e.first); });
+    });
+  });
 }
 
 namespace {

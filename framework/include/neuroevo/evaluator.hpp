@@ -53,6 +53,8 @@ class Evaluator {
   Evaluator(const Evaluator&) = delete;
   Evaluator& operator=(const Evaluator&) = delete;
 
+  // Outcomes of every candidate on every point (candidate-major). Candidate ids must be distinct within one call
+  // (std::invalid_argument otherwise); the per-candidate bookkeeping runs in parallel as the episodes do.
   OutcomeTable evaluate(std::span<const Candidate> candidates, std::span<const IdentifiedPoint> points);
 
   // Drops cached outcomes of every policy not in `live_policies` and of every point not in `live_points`.
