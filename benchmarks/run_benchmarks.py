@@ -106,6 +106,24 @@ def kernels(out):
             rows.append([name.removeprefix("BM_").removesuffix("Generation"), threads, f"{t['real_time']:.1f}",
                          f"{t['episodes_per_s']:,.0f}", f"{t['decisions_per_s'] / 1e6:.2f}",
                          f"{speedup:.2f}" if threads == 2 else ""])
+    # The machine's own ceiling for two threads: two independent single-thread processes at once, against one alone.
+    # (Two vCPUs need not be two whole cores; anything the threads share slows both.)
+    procs = []
+    for i in (1, 2):
+        path = out / f"bench_generations_concurrent_{i}.json"
+        procs.append((path, subprocess.Popen([str(BIN / "bench_generations"), "--benchmark_filter=threads:1/",
+                                              f"--benchmark_out={path}", "--benchmark_out_format=json"],
+                                             stdout=subprocess.DEVNULL)))
+    for _, proc in procs:
+        if proc.wait() != 0:
+            sys.exit("bench_generations (concurrent) failed")
+    concurrent = [{b["name"]: b for b in json.load(open(path))["benchmarks"]} for path, _ in procs]
+    for name in ("BM_SbbGeneration", "BM_NeatGeneration"):
+        key = f"{name}/threads:1/iterations:60/real_time"
+        mean = sum(c[key]["real_time"] for c in concurrent) / 2
+        res["generations"][name]["two_process_ceiling"] = 2 * gens[key]["real_time"] / mean
+        rows.append([f"{name.removeprefix('BM_').removesuffix('Generation')}: 2 processes × 1 thread", "2×1",
+                     f"{mean:.1f}", "", "", f"{res['generations'][name]['two_process_ceiling']:.2f}"])
     for threads in (1, 2):
         e = evalr[f"BM_EvaluatorThroughput/threads:{threads}/real_time"]
         res.setdefault("evaluator", {})[f"episodes_per_s_{threads}"] = e["episodes_per_s"]
