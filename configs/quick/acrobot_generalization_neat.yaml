@@ -1,4 +1,4 @@
-# A quick NEAT generalization run (about a minute).
+# A quick NEAT generalization run (well under a minute).
 extends: ../paper/acrobot_generalization_neat.yaml
 experiment:
   name: quick_generalization_neat

@@ -1,4 +1,4 @@
-# A quick NEAT run on the swing-up (about a minute): Table 3 parameters, the paper's point population.
+# A quick NEAT run on the swing-up (well under a minute): Table 3 parameters, the paper's point population.
 extends: ../paper/acrobot_swingup_neat.yaml
 experiment:
   name: quick_swingup_neat

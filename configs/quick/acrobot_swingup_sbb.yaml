@@ -1,4 +1,4 @@
-# The README's main job: a short SBB swing-up run on the Acrobot (about a minute on 2 cores).
+# The README's main job: a short SBB swing-up run on the Acrobot (about 10 s on 2 cores).
 # Paper parameters (Table 2) except fewer generations; configs/paper/acrobot_swingup_sbb.yaml is the full run.
 experiment:
   name: quick_swingup_sbb
