@@ -36,28 +36,20 @@ void generations(benchmark::State& state, const char* config) {
 
 }  // namespace
 
+// A fixed number of generations, so that 1 and 2 threads do exactly the same work and the ratio of their times is
+// the parallel speed-up.
+void at_one_and_two_threads(benchmark::internal::Benchmark* b) {
+  b->ArgName("threads")->Arg(1)->Arg(2)->Iterations(60)->UseRealTime()->Unit(benchmark::kMillisecond);
+}
+
 static void BM_SbbGeneration(benchmark::State& state) {
   generations(state, "configs/paper/acrobot_swingup_sbb.yaml");
 }
-// A fixed number of generations, so that 1 and 2 threads do exactly the same work and the ratio of their times is
-// the parallel speed-up.
-BENCHMARK(BM_SbbGeneration)
-    ->ArgName("threads")
-    ->Arg(1)
-    ->Arg(2)
-    ->Iterations(60)
-    ->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SbbGeneration)->Apply(at_one_and_two_threads);
 
 static void BM_NeatGeneration(benchmark::State& state) {
   generations(state, "configs/paper/acrobot_swingup_neat.yaml");
 }
-BENCHMARK(BM_NeatGeneration)
-    ->ArgName("threads")
-    ->Arg(1)
-    ->Arg(2)
-    ->Iterations(60)
-    ->UseRealTime()
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NeatGeneration)->Apply(at_one_and_two_threads);
 
 BENCHMARK_MAIN();

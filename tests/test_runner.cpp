@@ -43,6 +43,19 @@ void expect_same_run(const std::filesystem::path& a, const std::filesystem::path
   EXPECT_EQ(log_without_wall(a), log_without_wall(b));
 }
 
+// Batches of one episode (a vector register with one lane in use) and of five, at 2 threads: the same run as `ref`.
+void expect_same_at_batch_widths_1_and_5(const std::filesystem::path& cfg, const std::filesystem::path& ref,
+                                         const std::filesystem::path& dir) {
+  for (const char* width : {"1", "5"}) {
+    const auto out = dir / (std::string("w") + width);
+    ASSERT_EQ(run_cli({"run", cfg.string(), "--out", out.string(), "--threads", "2", "--quiet", "--set",
+                       std::string("experiment.batch_width=") + width})
+                  .exit_code,
+              0);
+    expect_same_run(ref, out);
+  }
+}
+
 int rows(const std::filesystem::path& csv) {
   const auto text = slurp(csv);
   return static_cast<int>(std::count(text.begin(), text.end(), '\n')) - 1;
@@ -311,15 +324,7 @@ algorithm:
   ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "t1").string(), "--threads", "1", "--quiet"}).exit_code, 0);
   ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "t2").string(), "--threads", "2", "--quiet"}).exit_code, 0);
   expect_same_run(dir / "t1", dir / "t2");
-  // Batches of one episode (every vector register one lane full) and of five: the same run.
-  for (const char* width : {"1", "5"}) {
-    const auto out = dir / (std::string("w") + width);
-    ASSERT_EQ(run_cli({"run", cfg.string(), "--out", out.string(), "--threads", "2", "--quiet", "--set",
-                       std::string("experiment.batch_width=") + width})
-                  .exit_code,
-              0);
-    expect_same_run(dir / "t1", out);
-  }
+  expect_same_at_batch_widths_1_and_5(cfg, dir / "t1", dir.path());
   // Stopped in the middle of level 1 (generation 7 of 10), then resumed at another thread count.
   ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "r").string(), "--stop-after", "7", "--quiet"}).exit_code,
             130);
@@ -362,14 +367,7 @@ algorithm:
   ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "t1").string(), "--threads", "1", "--quiet"}).exit_code, 0);
   ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "t2").string(), "--threads", "2", "--quiet"}).exit_code, 0);
   expect_same_run(dir / "t1", dir / "t2");
-  for (const char* width : {"1", "5"}) {
-    const auto out = dir / (std::string("w") + width);
-    ASSERT_EQ(run_cli({"run", cfg.string(), "--out", out.string(), "--threads", "2", "--quiet", "--set",
-                       std::string("experiment.batch_width=") + width})
-                  .exit_code,
-              0);
-    expect_same_run(dir / "t1", out);
-  }
+  expect_same_at_batch_widths_1_and_5(cfg, dir / "t1", dir.path());
   EXPECT_EQ(read_json_file(dir / "t1" / "summary.json").at("evaluations"), 8 * 40 * 12);
   ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "r").string(), "--stop-after", "5", "--quiet"}).exit_code,
             130);

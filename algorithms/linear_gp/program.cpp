@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 
 #include "neuroevo/errors.hpp"
 #include "neuroevo/vmath.hpp"
@@ -16,44 +17,53 @@ bool reads_destination(Op op) {
 
 // One instruction on one lane (V = double) or on simd::kWidth lanes (V = simd::Batch): the same operations, so the
 // scalar reference and the lockstep interpreter agree bit for bit.
-template <class V>
-V apply(Op op, const V& x, const V& s) {
+template <Op op, class V>
+V apply(const V& x, const V& s) {
   V r(0.0);
-  switch (op) {
-    case Op::Add:
-      r = x + s;
-      break;
-    case Op::Sub:
-      r = x - s;
-      break;
-    case Op::Mul:
-      r = x * s;
-      break;
-    case Op::Div:
-      r = x / s;
-      break;
-    case Op::Cos:
-      r = vm::cos(s);
-      break;
-    case Op::Log:
-      r = vm::log(simd::abs(s));
-      break;
-    case Op::Exp:
-      r = vm::exp(s);
-      break;
-    case Op::CondNegate:
-      r = simd::select(x < s, simd::neg(x), x);
-      break;
-  }
+  if constexpr (op == Op::Add) r = x + s;
+  if constexpr (op == Op::Sub) r = x - s;
+  if constexpr (op == Op::Mul) r = x * s;
+  if constexpr (op == Op::Div) r = x / s;
+  if constexpr (op == Op::Cos) r = vm::cos(s);
+  if constexpr (op == Op::Log) r = vm::log(simd::abs(s));
+  if constexpr (op == Op::Exp) r = vm::exp(s);
+  if constexpr (op == Op::CondNegate) r = simd::select(x < s, simd::neg(x), x);
   return simd::select(simd::is_finite(r), r, V(0.0));  // protected semantics (SPEC §4)
 }
+
+// A table over the operations of f<op> (f a function template), so that an instruction picks its code once.
+template <template <Op> class F>
+constexpr auto by_op() {
+  return []<std::size_t... I>(std::index_sequence<I...>) {
+    return std::array{&F<static_cast<Op>(I)>::run...};
+  }
+  (std::make_index_sequence<kNumOps>{});
+}
+
+template <Op op>
+struct ScalarOp {
+  static double run(double x, double s) { return apply<op>(x, s); }
+};
+
+// Runs one instruction across `padded` lanes, simd::kWidth at a time.
+template <Op op>
+struct LaneOp {
+  static void run(double* x, const double* s, std::size_t padded) {
+    using V = simd::Batch;
+    for (std::size_t b = 0; b < padded; b += simd::kWidth)
+      simd::store(x + b, apply<op>(simd::load<V>(x + b), simd::load<V>(s + b)));
+  }
+};
+
+constexpr auto kScalarOps = by_op<ScalarOp>();
+constexpr auto kLaneOps = by_op<LaneOp>();
 
 double run(const std::vector<Instruction>& code, std::span<const double> input) {
   std::array<double, kMaxRegisters> r{};  // every register index is below registers() ≤ kMaxRegisters
   const auto n_in = input.size();
   for (const auto& ins : code) {
     const double s = ins.from_input ? input[ins.src % n_in] : r[ins.src];
-    r[ins.dst] = apply<double>(ins.op, r[ins.dst], s);
+    r[ins.dst] = kScalarOps[static_cast<std::size_t>(ins.op)](r[ins.dst], s);
   }
   return r[0];
 }
@@ -184,7 +194,6 @@ void gather(const Observations& obs, std::span<const int> lanes, Scratch& scratc
 }
 
 void execute_gathered(const Program& p, Scratch& scratch, std::span<double> out) {
-  using V = simd::Batch;
   const std::size_t padded = scratch.padded;
   scratch.registers.assign(static_cast<std::size_t>(p.registers()) * padded, 0.0);
   double* r = scratch.registers.data();
@@ -192,37 +201,7 @@ void execute_gathered(const Program& p, Scratch& scratch, std::span<double> out)
   for (const auto& ins : p.effective()) {
     double* x = r + ins.dst * padded;
     const double* s = ins.from_input ? in + (ins.src % scratch.input_count) * padded : r + ins.src * padded;
-    auto each_lane = [&](auto op) {
-      for (std::size_t b = 0; b < padded; b += simd::kWidth)
-        simd::store(x + b, op(simd::load<V>(x + b), simd::load<V>(s + b)));
-    };
-    // The operation is chosen once per instruction, outside the loop over lanes.
-    switch (ins.op) {
-      case Op::Add:
-        each_lane([](const V& a, const V& b) { return apply(Op::Add, a, b); });
-        break;
-      case Op::Sub:
-        each_lane([](const V& a, const V& b) { return apply(Op::Sub, a, b); });
-        break;
-      case Op::Mul:
-        each_lane([](const V& a, const V& b) { return apply(Op::Mul, a, b); });
-        break;
-      case Op::Div:
-        each_lane([](const V& a, const V& b) { return apply(Op::Div, a, b); });
-        break;
-      case Op::Cos:
-        each_lane([](const V& a, const V& b) { return apply(Op::Cos, a, b); });
-        break;
-      case Op::Log:
-        each_lane([](const V& a, const V& b) { return apply(Op::Log, a, b); });
-        break;
-      case Op::Exp:
-        each_lane([](const V& a, const V& b) { return apply(Op::Exp, a, b); });
-        break;
-      case Op::CondNegate:
-        each_lane([](const V& a, const V& b) { return apply(Op::CondNegate, a, b); });
-        break;
-    }
+    kLaneOps[static_cast<std::size_t>(ins.op)](x, s, padded);  // the operation is chosen outside the lane loop
   }
   std::copy_n(r, scratch.lanes, out.begin());
 }

@@ -58,21 +58,23 @@ void Network::reset(State& s) const {
   s.active.assign(types_.size(), 0);
 }
 
-bool Network::activate(State& s, std::span<const double> input, std::span<double> output) const {
+// One decision for `w` lanes stored node-major (node i's lanes at i·w), V lanes at a time: the scalar path is
+// V = double with w = 1, the lockstep path V = simd::Batch with w the padded lane count.
+template <class V>
+bool Network::propagate(double* activation, std::uint8_t* active, double* sum, std::uint8_t* reached, std::size_t w,
+                        const double* input, double* output) const {
   const std::size_t n = types_.size();
-  for (int i = 0; i < inputs_; ++i) {
-    s.activation[static_cast<std::size_t>(i)] = input[static_cast<std::size_t>(i)];
-    s.active[static_cast<std::size_t>(i)] = 1;
-  }
+  auto node = [w](auto* base, std::size_t i) { return base + i * w; };
+  std::copy_n(input, static_cast<std::size_t>(inputs_) * w, activation);
+  std::fill_n(active, inputs_, std::uint8_t{1});
   if (bias_index_ >= 0) {
-    s.activation[static_cast<std::size_t>(bias_index_)] = 1.0;
-    s.active[static_cast<std::size_t>(bias_index_)] = 1;
+    const auto b = static_cast<std::size_t>(bias_index_);
+    std::fill_n(node(activation, b), w, 1.0);
+    active[b] = 1;
   }
-  std::vector<double> sum(n);
-  std::vector<std::uint8_t> reached(n);
   auto outputs_off = [&] {
     return std::any_of(output_index_.begin(), output_index_.end(),
-                       [&](int o) { return s.active[static_cast<std::size_t>(o)] == 0; });
+                       [&](int o) { return active[static_cast<std::size_t>(o)] == 0; });
   };
   bool ok = true;
   int passes = 0;
@@ -81,25 +83,43 @@ bool Network::activate(State& s, std::span<const double> input, std::span<double
       ok = false;
       break;
     }
-    std::fill(sum.begin(), sum.end(), 0.0);
-    std::fill(reached.begin(), reached.end(), std::uint8_t{0});
+    std::fill_n(sum, n * w, 0.0);
+    std::fill_n(reached, n, std::uint8_t{0});
     for (const auto& l : links_) {
       const auto from = static_cast<std::size_t>(l.from), to = static_cast<std::size_t>(l.to);
-      if (s.active[from] == 0) continue;
-      sum[to] += l.weight * s.activation[from];
+      if (active[from] == 0) continue;
+      const double* a = node(activation, from);
+      double* into = node(sum, to);
+      const V weight(l.weight);
+      for (std::size_t k = 0; k < w; k += simd::width_of<V>)
+        simd::store(into + k, simd::load<V>(into + k) + weight * simd::load<V>(a + k));
       reached[to] = 1;
     }
     for (std::size_t i = 0; i < n; ++i) {  // synchronous: all new activations from the previous ones
       if (types_[i] == NodeType::Input || types_[i] == NodeType::Bias || reached[i] == 0) continue;
-      s.activation[i] = steepened_sigmoid(sum[i]);
-      s.active[i] = 1;
+      double* a = node(activation, i);
+      const double* total = node(sum, i);
+      for (std::size_t k = 0; k < w; k += simd::width_of<V>) simd::store(a + k, sigmoid(simd::load<V>(total + k)));
+      active[i] = 1;
     }
   } while (outputs_off());
   for (int k = 0; k < outputs_; ++k) {
     const auto o = static_cast<std::size_t>(output_index_[static_cast<std::size_t>(k)]);
-    output[static_cast<std::size_t>(k)] = s.active[o] != 0 ? s.activation[o] : 0.0;
+    double* out = output + static_cast<std::size_t>(k) * w;
+    if (active[o] != 0) {
+      std::copy_n(node(activation, o), w, out);
+    } else {
+      std::fill_n(out, w, 0.0);
+    }
   }
   return ok;
+}
+
+bool Network::activate(State& s, std::span<const double> input, std::span<double> output) const {
+  std::vector<double> sum(types_.size());
+  std::vector<std::uint8_t> reached(types_.size());
+  return propagate<double>(s.activation.data(), s.active.data(), sum.data(), reached.data(), 1, input.data(),
+                           output.data());
 }
 
 Network::BatchState Network::new_batch(std::size_t lanes) const {
@@ -114,57 +134,8 @@ Network::BatchState Network::new_batch(std::size_t lanes) const {
 }
 
 bool Network::activate_batch(BatchState& s, const double* input, double* output) const {
-  using V = simd::Batch;
-  const std::size_t n = types_.size(), w = s.padded;
-  auto node = [&](std::vector<double>& v, std::size_t i) { return v.data() + i * w; };
-  std::copy_n(input, static_cast<std::size_t>(inputs_) * w, s.activation.begin());
-  std::fill_n(s.active.begin(), inputs_, std::uint8_t{1});
-  if (bias_index_ >= 0) {
-    const auto b = static_cast<std::size_t>(bias_index_);
-    std::fill_n(node(s.activation, b), w, 1.0);
-    s.active[b] = 1;
-  }
-  auto outputs_off = [&] {
-    return std::any_of(output_index_.begin(), output_index_.end(),
-                       [&](int o) { return s.active[static_cast<std::size_t>(o)] == 0; });
-  };
-  bool ok = true;
-  int passes = 0;
-  do {
-    if (++passes > 20) {
-      ok = false;
-      break;
-    }
-    std::fill(s.sum.begin(), s.sum.end(), 0.0);
-    std::fill(s.reached.begin(), s.reached.end(), std::uint8_t{0});
-    for (const auto& l : links_) {
-      const auto from = static_cast<std::size_t>(l.from), to = static_cast<std::size_t>(l.to);
-      if (s.active[from] == 0) continue;
-      const double* a = node(s.activation, from);
-      double* sum = node(s.sum, to);
-      const V weight(l.weight);
-      for (std::size_t k = 0; k < w; k += simd::kWidth)
-        simd::store(sum + k, simd::load<V>(sum + k) + weight * simd::load<V>(a + k));
-      s.reached[to] = 1;
-    }
-    for (std::size_t i = 0; i < n; ++i) {  // synchronous: all new activations from the previous ones
-      if (types_[i] == NodeType::Input || types_[i] == NodeType::Bias || s.reached[i] == 0) continue;
-      double* a = node(s.activation, i);
-      const double* sum = node(s.sum, i);
-      for (std::size_t k = 0; k < w; k += simd::kWidth) simd::store(a + k, steepened_sigmoid(simd::load<V>(sum + k)));
-      s.active[i] = 1;
-    }
-  } while (outputs_off());
-  for (int k = 0; k < outputs_; ++k) {
-    const auto o = static_cast<std::size_t>(output_index_[static_cast<std::size_t>(k)]);
-    double* out = output + static_cast<std::size_t>(k) * w;
-    if (s.active[o] != 0) {
-      std::copy_n(node(s.activation, o), w, out);
-    } else {
-      std::fill_n(out, w, 0.0);
-    }
-  }
-  return ok;
+  return propagate<simd::Batch>(s.activation.data(), s.active.data(), s.sum.data(), s.reached.data(), s.padded, input,
+                                output);
 }
 
 }  // namespace neuroevo::neat

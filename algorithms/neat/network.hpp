@@ -64,6 +64,10 @@ class Network {
   std::vector<NodeType> types_;    // node index → type; sensors first (inputs, then bias), then outputs, hidden
   std::vector<int> output_index_;  // output k → node index
   std::vector<Link> links_;        // enabled connections
+
+  template <class V>
+  bool propagate(double* activation, std::uint8_t* active, double* sum, std::uint8_t* reached, std::size_t w,
+                 const double* input, double* output) const;
   int bias_index_ = -1;
 };
 
