@@ -84,4 +84,11 @@ static void BM_AcrobotBatchStep(benchmark::State& state) {
 }
 BENCHMARK(BM_AcrobotBatchStep)->Arg(1)->Arg(4)->Arg(8)->Arg(16)->Arg(64)->Arg(120);
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  benchmark::AddCustomContext("simd_arch", simd::arch_name());  // recorded in the JSON's "context"
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -43,7 +43,10 @@ def gbench(name, out, extra=()):
     cmd = [str(BIN / name), f"--benchmark_out={path}", "--benchmark_out_format=json", *extra]
     print(f"$ {' '.join(cmd)}", flush=True)
     subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL)
-    return {b["name"]: b for b in json.load(open(path))["benchmarks"]}
+    data = json.load(open(path))
+    benches = {b["name"]: b for b in data["benchmarks"]}
+    benches["context"] = data["context"]
+    return benches
 
 
 def ns(bench, counter):
@@ -66,7 +69,7 @@ def kernels(out):
     evalr = gbench("bench_evaluator", out)
     gens = gbench("bench_generations", out)
     width = int(acro["BM_AcrobotBatchStep/120"]["simd_width"])
-    res = {"machine": machine(), "simd_width": width}
+    res = {"machine": machine(), "simd_width": width, "simd_arch": acro["context"].get("simd_arch")}
 
     scalar = ns(acro["BM_AcrobotScalarStep/120"], "ns_per_episode_decision")
     rows = [["scalar reference (decide + reward_terms per lane)", f"{scalar:.1f}", "1.00"]]
@@ -76,7 +79,7 @@ def kernels(out):
         res["acrobot_decision_ns"][f"batch_{lanes}"] = t
         rows.append([f"lockstep batch, {lanes} lanes", f"{t:.1f}", f"{scalar / t:.2f}"])
     res["physics_speedup"] = scalar / res["acrobot_decision_ns"]["batch_120"]
-    table(f"One Acrobot decision, ns per episode-decision (vector width {width} doubles)",
+    table(f"One Acrobot decision, ns per episode-decision ({res['simd_arch']}: {width} doubles per register)",
           ["path", "ns", "speed-up"], rows)
 
     rows = []
