@@ -26,7 +26,8 @@ function(neuroevo_test name)
   target_link_libraries(${name} PRIVATE neuroevo_test_support neuroevo::framework GTest::gtest_main neuroevo_warnings
                                         TBB::tbb yaml-cpp fmt::fmt)
   neuroevo_link_builtins(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  # 600 s: the sanitizer build (debug preset) runs the long runner tests in minutes, release in seconds.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
 neuroevo_test(test_random)
