@@ -4,6 +4,8 @@
 // Both compute the same bits (tests/test_acrobot.cpp); the ratio of the two is the vectorisation's gain.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+
 #include "acrobot_task.hpp"
 #include "neuroevo/registry.hpp"
 #include "neuroevo/simd.hpp"
@@ -13,9 +15,11 @@ using namespace neuroevo::acrobot;
 
 namespace {
 
+// Starts within ±0.5 rad of hanging down, far from the capture region.
 std::vector<Point> starts(std::size_t lanes) {
   std::vector<Point> points;
-  for (std::size_t i = 0; i < lanes; ++i) points.push_back({{0.05 * static_cast<double>(i) + 3.0}});
+  for (std::size_t i = 0; i < lanes; ++i)
+    points.push_back({{kHanging - 0.5 + static_cast<double>(i) / static_cast<double>(lanes)}});
   return points;
 }
 
@@ -71,9 +75,10 @@ static void BM_AcrobotBatchStep(benchmark::State& state) {
   for (auto _ : state) {
     ++t;
     for (std::size_t i = 0; i < lanes; ++i) actions[i] = action(i, t);
+    const auto running = batch->active();
+    decisions += std::count(running.begin(), running.end(), std::uint8_t{1});  // only lanes still simulated count
     batch->step(actions);
-    decisions += static_cast<std::int64_t>(lanes);
-    if (t == task->max_steps() - 1) {  // restart before lanes finish, so every lane always works
+    if (t == task->max_steps() - 1) {  // restart before the episodes reach D_max
       state.PauseTiming();
       batch = task->start(points);
       t = 0;

@@ -25,6 +25,9 @@ target_include_directories(neuroevo_framework PUBLIC
 target_link_libraries(neuroevo_framework
   PUBLIC Eigen3::Eigen xsimd nlohmann_json::nlohmann_json
   PRIVATE neuroevo_warnings TBB::tbb yaml-cpp fmt::fmt spdlog::spdlog ${CMAKE_DL_LIBS})
+# Everything built against the SDK, plug-ins included, compiles without floating-point contraction, so that a
+# plug-in using neuroevo/simd.hpp and vmath.hpp gets the same bits on its scalar and vector paths.
+target_compile_options(neuroevo_framework PUBLIC -ffp-contract=off)
 
 # The SDK as an installed CMake package: find_package(neuroevo) gives neuroevo::framework (plugins/README.md).
 include(CMakePackageConfigHelpers)

@@ -229,7 +229,8 @@ TEST(AcrobotTask, VectorLanesEqualTheScalarReferenceBitForBit) {
     starts.push_back({{rng.uniform(0, 2 * kPi), rng.uniform(-kPi, kPi), rng.normal(0, 3), rng.normal(0, 6)}});
   auto batch = task.start(starts);
   std::vector<State> ref;
-  for (const auto& p : starts) ref.push_back({p.values[0], p.values[1], p.values[2], p.values[3]});
+  for (const auto& p : starts)  // the task wraps a start's angles as it does after every decision
+    ref.push_back({wrap_0_2pi(p.values[0]), wrap_pi(p.values[1]), p.values[2], p.values[3]});
   std::vector<int> steps(starts.size(), 0);
   std::vector<int> actions(starts.size());
   std::array<double, 10> info{};

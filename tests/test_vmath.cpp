@@ -15,14 +15,15 @@ namespace {
 
 // |a − b| in units in the last place of b.
 double ulps(double a, double b) {
-  if (a == b || (std::isnan(a) && std::isnan(b))) return 0.0;
+  if (std::isnan(a) && std::isnan(b)) return 0.0;
+  if (a == b) return std::signbit(a) == std::signbit(b) ? 0.0 : std::numeric_limits<double>::infinity();
   const double ulp = std::nextafter(std::abs(b), std::numeric_limits<double>::infinity()) - std::abs(b);
   return std::abs(a - b) / ulp;
 }
 
 struct Case {
   const char* name;
-  double lo, hi;
+  double lo, hi;  // uniform on [lo, hi]; for lo > 0 with hi / lo > 1e3, uniform in the exponent (every binade)
   double (*ours)(const double&);
   double (*libm)(double);
   simd::Batch (*vector)(const simd::Batch&);
@@ -40,6 +41,11 @@ const std::vector<Case> kCases{
     {"log", 1e-320, 1e-308, vm::log<double>, [](double x) { return std::log(x); }, vm::log<simd::Batch>},
 };
 
+double sample(const Case& c, Rng& rng) {
+  if (c.lo > 0.0 && c.hi / c.lo > 1e3) return std::exp(rng.uniform(std::log(c.lo), std::log(c.hi)));
+  return rng.uniform(c.lo, c.hi);
+}
+
 }  // namespace
 
 TEST(Vmath, WithinTwoUlpOfGlibcOnTheirDomains) {
@@ -47,7 +53,7 @@ TEST(Vmath, WithinTwoUlpOfGlibcOnTheirDomains) {
   for (const auto& c : kCases) {
     double worst = 0.0;
     for (int i = 0; i < 200000; ++i) {
-      const double x = rng.uniform(c.lo, c.hi);
+      const double x = sample(c, rng);
       worst = std::max(worst, ulps(c.ours(x), c.libm(x)));
     }
     EXPECT_LE(worst, 2.0) << c.name << " on [" << c.lo << ", " << c.hi << "]";
@@ -72,7 +78,7 @@ TEST(Vmath, EveryVectorLaneEqualsTheScalarFunctionBitForBit) {
   for (const auto& c : kCases) {
     for (int i = 0; i < 20000; ++i) {
       for (std::size_t k = 0; k < simd::kWidth; ++k)
-        in[k] = (i + k) % 97 == 0 ? specials[(i + k) % std::size(specials)] : rng.uniform(c.lo, c.hi);
+        in[k] = (i + k) % 97 == 0 ? specials[(i + k) % std::size(specials)] : sample(c, rng);
       simd::store(out.data(), c.vector(simd::load<simd::Batch>(in.data())));
       for (std::size_t k = 0; k < simd::kWidth; ++k)
         ASSERT_EQ(std::bit_cast<std::uint64_t>(out[k]), std::bit_cast<std::uint64_t>(c.ours(in[k])))
@@ -84,6 +90,8 @@ TEST(Vmath, EveryVectorLaneEqualsTheScalarFunctionBitForBit) {
 TEST(Vmath, DomainsAndSpecialValues) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   EXPECT_EQ(vm::sin(0.0), 0.0);
+  EXPECT_TRUE(std::signbit(vm::sin(-0.0)));  // as glibc: sin(−0) = −0
+  EXPECT_TRUE(std::signbit(vm::sin(-1e-300)));
   EXPECT_EQ(vm::cos(0.0), 1.0);
   EXPECT_NEAR(vm::sin(1e6), std::sin(1e6), 1e-15);
   EXPECT_TRUE(std::isnan(vm::sin(1.000001e6)));  // outside the reduction's domain

@@ -72,8 +72,8 @@ inline bool any(const Mask& a) {
   return xsimd::any(a);
 }
 
-// NaN test. (Not `x != x`: xsimd 8.1's AVX-512 != is an ordered comparison, false for NaN.) Kernels compare with
-// ==, <, <=, >, >= only, which are ordered on both paths.
+// NaN test. (Not `x != x`: xsimd 8.1's AVX and AVX-512 != are ordered comparisons, false for NaN, unlike C++ and
+// SSE2.) Kernels compare with ==, <, <=, >, >= only, which are ordered on every path.
 template <class V>
 MaskOf<V> is_nan(const V& x) {
   return negate(x == x);
@@ -123,7 +123,7 @@ V round_even(const V& x) {
   const V magic(6755399441055744.0);
   return (x + magic) - magic;
 }
-// floor(x) for |x| < 2^51.
+// floor(x) for |x| < 2^51 (floor(−0) is +0 on both paths).
 template <class V>
 V floor(const V& x) {
   const V r = round_even(x);

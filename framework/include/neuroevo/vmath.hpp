@@ -53,7 +53,8 @@ void sincos(const V& x, V& sin_out, V& cos_out) {
   const V sv = select(odd, c, s);
   const V cv = select(odd, s, c);
   const V nan(std::numeric_limits<double>::quiet_NaN());
-  sin_out = select(in_domain, select(q >= V(2.0), simd::neg(sv), sv), nan);
+  // sin(±0) = ±0 (the polynomial's z·r term would turn −0 into +0).
+  sin_out = select(in_domain, select(x == V(0.0), x, select(q >= V(2.0), simd::neg(sv), sv)), nan);
   cos_out = select(in_domain, select(simd::either(q == V(1.0), q == V(2.0)), simd::neg(cv), cv), nan);
 }
 
