@@ -108,7 +108,7 @@ int simulate_command(const Registry& registry, const std::string& task_name, con
   }
   std::size_t next = 0;
   const std::size_t count = space.is_discrete() ? indices.size() : values.size();
-  const Table table = trajectory(*task, point, [&](const Observations&, ActionBatch& action) {
+  const Table table = trajectory(*task, point, [&](const EpisodeBatch&, ActionBatch& action) {
     if (next >= count) return false;
     if (space.is_discrete()) {
       action.index[0] = indices[next];

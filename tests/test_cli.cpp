@@ -124,7 +124,7 @@ TEST(Cli, SimulatePlaysABoxTaskFromValuesPerLine) {
   const auto task = neuroevo::test::make_task("double_pole", {});
   std::size_t next = 0;
   const auto table = neuroevo::trajectory(*task, neuroevo::Point{{0, 0, 0.07, 0, 0, 0}},
-                                          [&](const neuroevo::Observations&, neuroevo::ActionBatch& a) {
+                                          [&](const neuroevo::EpisodeBatch&, neuroevo::ActionBatch& a) {
                                             if (next >= pushes.size()) return false;
                                             a.values(0, 0) = pushes[next++];
                                             return true;

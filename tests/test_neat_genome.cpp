@@ -119,19 +119,30 @@ TEST(NeatGenome, CrossoverAlignsGenesByInnovation) {
                                         {2, 5, -1.0, true, false, 6},
                                         {5, 4, -1.0, true, false, 8}});
   Rng rng(4);
-  int from_b = 0;
-  for (int i = 0; i < 200; ++i) {
+  int from_b = 0, gene2_enabled = 0;
+  constexpr int kChildren = 4000;
+  for (int i = 0; i < kChildren; ++i) {
     const Genome child = Genome::crossover_multipoint(a, b, /*a_fitter=*/true, rng);
     std::vector<std::int64_t> innovations;
     for (const auto& g : child.connections()) innovations.push_back(g.innovation);
     // matching 1, 2, 8 from either parent, disjoint 3, 5 from the fitter a; b's 6 is dropped
     ASSERT_EQ(innovations, (std::vector<std::int64_t>{1, 2, 3, 5, 8}));
-    ASSERT_FALSE(child.connections()[1].enabled);  // disabled in a → disabled
     ASSERT_DOUBLE_EQ(child.connections()[2].weight, 1.0);
     from_b += child.connections()[0].weight < 0 ? 1 : 0;
+    // gene 2, disabled in a and enabled in b: disabled with probability 0.75, else as the chosen parent has it
+    const auto& g2 = child.connections()[1];
+    gene2_enabled += g2.enabled ? 1 : 0;
+    if (g2.enabled) {
+      ASSERT_EQ(g2.weight, -1.0);  // only b's copy can be enabled
+    }
     ASSERT_EQ(child.hidden(), 1);
   }
-  EXPECT_NEAR(from_b / 200.0, 0.5, 0.12);
+  EXPECT_NEAR(from_b / double{kChildren}, 0.5, 0.03);
+  EXPECT_NEAR(gene2_enabled / double{kChildren}, 0.25 * 0.5, 0.02);  // NEAT 1.2.1 mate_multipoint
+  int averaged_enabled = 0;
+  for (int i = 0; i < kChildren; ++i)
+    averaged_enabled += Genome::crossover_average(a, b, true, rng).connections()[1].enabled ? 1 : 0;
+  EXPECT_NEAR(averaged_enabled / double{kChildren}, 0.25, 0.02);  // mate_multipoint_avg: enabled unless the 0.75 roll
   const Genome avg = Genome::crossover_average(a, b, /*a_fitter=*/false, rng);
   std::vector<std::int64_t> innovations;
   for (const auto& g : avg.connections()) innovations.push_back(g.innovation);
@@ -260,7 +271,7 @@ TEST(NeatNetwork, LockstepLanesEqualTheScalarActivationBitForBit) {
   // Grown genomes (hidden nodes, recurrent links, disabled genes), 11 lanes with different inputs over 25 decisions:
   // every lane of activate_batch equals activate on that lane alone.
   Rng rng(21);
-  InnovationTracker tracker(1, 1);
+  InnovationTracker tracker(9, 1);          // new nodes after the starter's 4 inputs, bias and 3 outputs
   const MutationSettings ms{2.5, 0.1, 20};  // Table 3
   int checked_hidden = 0;
   for (int g = 0; g < 12; ++g) {

@@ -30,7 +30,7 @@ Outcome drive(const Task& task, const Point& start, double u) {
   Outcome out;
   trajectory(
       task, start,
-      [&](const Observations&, ActionBatch& a) {
+      [&](const EpisodeBatch&, ActionBatch& a) {
         a.values(0, 0) = u;
         return true;
       },

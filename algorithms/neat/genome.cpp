@@ -20,6 +20,12 @@ std::int64_t InnovationTracker::link(int in, int out, bool recurrent) {
   return it->second;
 }
 
+std::pair<std::int64_t, double> InnovationTracker::new_link(int in, int out, bool recurrent, double weight) {
+  const std::int64_t innovation = link(in, out, recurrent);
+  const auto [it, inserted] = link_weights_.try_emplace({in, out, recurrent}, weight);
+  return {innovation, it->second};
+}
+
 std::tuple<int, std::int64_t, std::int64_t> InnovationTracker::split(std::int64_t innovation) {
   auto it = splits_.find(innovation);
   if (it != splits_.end()) return it->second;
@@ -31,21 +37,28 @@ std::tuple<int, std::int64_t, std::int64_t> InnovationTracker::split(std::int64_
 
 void InnovationTracker::new_generation() {
   links_.clear();
+  link_weights_.clear();
   splits_.clear();
 }
 
 nlohmann::json InnovationTracker::to_json() const {
   nlohmann::json links = nlohmann::json::array(), splits = nlohmann::json::array();
-  for (const auto& [k, v] : links_) links.push_back({std::get<0>(k), std::get<1>(k), std::get<2>(k), v});
+  for (const auto& [k, v] : links_) {
+    nlohmann::json entry{std::get<0>(k), std::get<1>(k), std::get<2>(k), v};
+    if (const auto w = link_weights_.find(k); w != link_weights_.end()) entry.push_back(w->second);
+    links.push_back(entry);
+  }
   for (const auto& [k, v] : splits_) splits.push_back({k, std::get<0>(v), std::get<1>(v), std::get<2>(v)});
   return {{"next_node", next_node_}, {"next_innovation", next_innovation_}, {"links", links}, {"splits", splits}};
 }
 
 InnovationTracker InnovationTracker::from_json(const nlohmann::json& j) {
   InnovationTracker t(json_int<int>(j.at("next_node")), json_int<std::int64_t>(j.at("next_innovation")));
-  for (const auto& l : j.at("links"))
-    t.links_.emplace(std::tuple{json_int<int>(l.at(0)), json_int<int>(l.at(1)), l.at(2).get<bool>()},
-                     json_int<std::int64_t>(l.at(3)));
+  for (const auto& l : j.at("links")) {
+    const std::tuple key{json_int<int>(l.at(0)), json_int<int>(l.at(1)), l.at(2).get<bool>()};
+    t.links_.emplace(key, json_int<std::int64_t>(l.at(3)));
+    if (l.size() > 4) t.link_weights_.emplace(key, l.at(4).get<double>());
+  }
   for (const auto& s : j.at("splits"))
     t.splits_.emplace(
         json_int<std::int64_t>(s.at(0)),
@@ -134,11 +147,12 @@ void Genome::mutate_weights(const MutationSettings& s, Rng& rng) {
   }
 }
 
-bool Genome::mutate_add_node(InnovationTracker& tracker, Rng& rng) {
+bool Genome::mutate_add_node(InnovationTracker& tracker, Rng& rng, bool old_genes_first) {
   auto eligible = [this](const ConnectionGene& c) { return c.enabled && node(c.in)->type != NodeType::Bias; };
   std::size_t chosen = connections_.size();
-  if (connections_.size() < 15) {
-    // NEAT 1.2.1 favours older genes in small genomes: the first eligible gene, moving on with probability 0.3.
+  if (old_genes_first && connections_.size() < 15) {
+    // Older genes first in small genomes: the first eligible gene, moving on with probability 0.3 (dead code in
+    // NEAT 1.2.1, the first edition's rule).
     std::size_t i = 0;
     while (i < connections_.size() && !eligible(connections_[i])) ++i;
     while (i < connections_.size() && rng.uniform() < 0.3) {
@@ -153,10 +167,10 @@ bool Genome::mutate_add_node(InnovationTracker& tracker, Rng& rng) {
     }
   }
   if (chosen >= connections_.size()) return false;
-  ConnectionGene old = connections_[chosen];
-  connections_[chosen].enabled = false;
+  const ConnectionGene old = connections_[chosen];
   const auto [id, in_innovation, out_innovation] = tracker.split(old.innovation);
-  if (node(id) != nullptr) return false;  // this genome already split that gene in this generation
+  if (node(id) != nullptr) return false;  // this genome already has that node: it stays as it was
+  connections_[chosen].enabled = false;
   nodes_.insert(std::upper_bound(nodes_.begin(), nodes_.end(), id, [](int v, const NodeGene& n) { return v < n.id; }),
                 NodeGene{id, NodeType::Hidden});
   add_connection({old.in, id, 1.0, true, old.recurrent, in_innovation});
@@ -201,7 +215,8 @@ bool Genome::mutate_add_link(const MutationSettings& s, InnovationTracker& track
     if (exists) continue;
     const bool recurrent = creates_cycle(in, out);
     if (recurrent != want_recurrent) continue;
-    add_connection({in, out, pos_neg(rng) * rng.uniform(), true, recurrent, tracker.link(in, out, recurrent)});
+    const auto [innovation, weight] = tracker.new_link(in, out, recurrent, pos_neg(rng) * rng.uniform());
+    add_connection({in, out, weight, true, recurrent, innovation});
     return true;
   }
   return false;
@@ -272,17 +287,24 @@ Genome assemble(const Genome& fitter, const std::vector<ConnectionGene>& genes, 
 }
 
 template <typename Combine>
-Genome mate(const Genome& a, const Genome& b, bool a_fitter, Combine combine) {
+Genome mate(const Genome& a, const Genome& b, bool a_fitter, Rng& rng, Combine combine) {
   std::vector<ConnectionGene> genes;
-  std::set<std::pair<int, int>> links;
+  std::set<std::tuple<int, int, bool>> links;
   auto keep = [&](ConnectionGene g) {
-    if (links.insert({g.in, g.out}).second) genes.push_back(g);  // never two genes for one link
+    // Never two genes for one link, nor a feed-forward link beside its reverse (NEAT 1.2.1 mate_multipoint).
+    const bool clash =
+        links.contains({g.in, g.out, g.recurrent}) || (!g.recurrent && links.contains({g.out, g.in, false}));
+    if (clash) return;
+    links.insert({g.in, g.out, g.recurrent});
+    genes.push_back(g);
   };
   align(
       a.connections(), b.connections(),
       [&](const ConnectionGene& x, const ConnectionGene& y) {
         ConnectionGene g = combine(x, y);
-        g.enabled = x.enabled && y.enabled;  // NEAT 1.2.1: disabled in either parent → disabled
+        // NEAT 1.2.1 (and the NEAT paper): a gene disabled in either parent is disabled with probability 0.75;
+        // otherwise it keeps the state `combine` gave it (the chosen parent's; enabled for an averaged gene).
+        if ((!x.enabled || !y.enabled) && rng.uniform() < 0.75) g.enabled = false;
         keep(g);
       },
       [&](const ConnectionGene& x, bool) {
@@ -299,14 +321,15 @@ Genome mate(const Genome& a, const Genome& b, bool a_fitter, Combine combine) {
 }  // namespace
 
 Genome Genome::crossover_multipoint(const Genome& a, const Genome& b, bool a_fitter, Rng& rng) {
-  return mate(a, b, a_fitter,
+  return mate(a, b, a_fitter, rng,
               [&rng](const ConnectionGene& x, const ConnectionGene& y) { return rng.bernoulli(0.5) ? x : y; });
 }
 
 Genome Genome::crossover_average(const Genome& a, const Genome& b, bool a_fitter, Rng& rng) {
-  return mate(a, b, a_fitter, [&rng](const ConnectionGene& x, const ConnectionGene& y) {
+  return mate(a, b, a_fitter, rng, [&rng](const ConnectionGene& x, const ConnectionGene& y) {
     ConnectionGene g = rng.bernoulli(0.5) ? x : y;  // the link's ends and recurrence from either parent
     g.weight = (x.weight + y.weight) / 2.0;
+    g.enabled = true;  // NEAT 1.2.1's averaged gene starts enabled; mate() then applies the 0.75 rule
     return g;
   });
 }

@@ -40,6 +40,9 @@ class InnovationTracker {
   InnovationTracker(int next_node_id, std::int64_t next_innovation)
       : next_node_(next_node_id), next_innovation_(next_innovation) {}
   std::int64_t link(int in, int out, bool recurrent);
+  // An add-link mutation's link: its innovation and its weight, `weight` for the first genome that makes the link in
+  // this generation and that genome's weight for every later one (NEAT 1.2.1 keeps the weight in the innovation).
+  std::pair<std::int64_t, double> new_link(int in, int out, bool recurrent, double weight);
   // The split of connection `innovation`: the new node's id and the innovations of its in- and out-links.
   std::tuple<int, std::int64_t, std::int64_t> split(std::int64_t innovation);
   void new_generation();
@@ -53,6 +56,7 @@ class InnovationTracker {
   int next_node_;
   std::int64_t next_innovation_;
   std::map<std::tuple<int, int, bool>, std::int64_t> links_;
+  std::map<std::tuple<int, int, bool>, double> link_weights_;  // the weights of this generation's add-link links
   std::map<std::int64_t, std::tuple<int, std::int64_t, std::int64_t>> splits_;
 };
 
@@ -62,6 +66,10 @@ struct MutationSettings {
   double weight_power;                       // weight mut. power (Table 3)
   double p_add_link_recurrent;               // p(recur. link): an add-link attempt looks for a recurrent link
   int new_link_tries;
+  // Add node in genomes of fewer than 15 genes: the first eligible gene, moving on with probability 0.3 (a branch
+  // NEAT 1.2.1 ships disabled, `if (false)`; the first edition used it). Otherwise, and always in 1.2.1, 20 random
+  // tries.
+  bool add_node_old_genes = false;
   double max_weight = kMaxWeight;
 };
 
@@ -84,7 +92,7 @@ class Genome {
 
   // Mutations (SPEC §6). Each returns whether the genome changed.
   void mutate_weights(const MutationSettings& s, Rng& rng);
-  bool mutate_add_node(InnovationTracker& tracker, Rng& rng);
+  bool mutate_add_node(InnovationTracker& tracker, Rng& rng, bool old_genes_first = false);
   bool mutate_add_link(const MutationSettings& s, InnovationTracker& tracker, Rng& rng);
   bool mutate_toggle_enable(Rng& rng);
   bool mutate_reenable();

@@ -54,7 +54,11 @@ SettingsSchema<Settings> settings() {
       .integer("dropoff_age", &S::dropoff_age, 15, 1, 1000000,
                "Dropoff age: generations without improvement before a species is "
                "penalised (Table 3).")
+      .flag("add_node_old_genes", member(&S::mutation, &M::add_node_old_genes), false,
+            "Add node favours the oldest genes of genomes under 15 genes (the first edition; dead code in NEAT 1.2.1).")
       .integer("new_link_tries", member(&S::mutation, &M::new_link_tries), 20, 1, 10000, "New link tries (Table 3).")
+      .real("bias", &S::bias, 1.0, -100.0, 100.0,
+            "Value of the bias input (NEAT 1.2.1's experiments: 1.0 on XOR, 0.5 on double pole).")
       .flag("stop_when_solved", &S::stop_when_solved, false,
             "Stop at the first genome that solves the task's success point; it becomes the champion.")
       .finish([](const S& x) { PointPopulation::check_sizes(x.point_size, x.point_gap, "neat"); });
@@ -64,7 +68,7 @@ SettingsSchema<Settings> settings() {
 int Neat::speciate(const Genome& g) {
   for (const auto& sp : species_)
     if (Genome::distance(g, sp.representative, s_.compatibility) < s_.compatibility_threshold) return sp.id;
-  species_.push_back({next_species_++, 0, 0, 0.0, g});
+  species_.push_back({next_species_++, 1, 0, 0.0, g, false, breeding_});
   return species_.back().id;
 }
 
@@ -84,14 +88,17 @@ void Neat::initialize(RunContext& ctx) {
           "algorithm.point_gap: 0");
     points_ = PointPopulation::single(Point{});
   }
-  tracker_ = InnovationTracker(1, 1);
+  // Genome::minimal numbers the sensors and outputs 1 … inputs + 1 + outputs; new nodes come after them (NEAT 1.2.1:
+  // cur_node_id = the last node id + 1). The first edition started at 1, so its first splits collided with the
+  // starter's own nodes and did nothing but disable a link.
+  tracker_ = InnovationTracker(ctx.task.observation_size() + space.size() + 2, 1);
   population_.clear();
   species_.clear();
   for (int i = 0; i < s_.population; ++i) {
     // NEAT 1.2.1 starts every genome from the same fully connected starter with fresh random weights.
     Genome g = Genome::minimal(ctx.task.observation_size(), space.size(), tracker_, rng);
     const int sp = speciate(g);
-    population_.push_back({next_id_++, std::make_shared<NeatPolicy>(std::move(g)), 0.0, sp});
+    population_.push_back({next_id_++, std::make_shared<NeatPolicy>(std::move(g), s_.bias), 0.0, sp});
   }
 }
 
@@ -148,7 +155,10 @@ Allocation allocate_offspring(const std::vector<Organism>& population_, const st
   int sum = std::accumulate(expected.begin(), expected.end(), 0);
   if (sum < population_size && !expected.empty()) {
     // Lost precision: one more baby for the species expecting the most; if still short, it gets them all.
-    const auto best = static_cast<std::size_t>(std::max_element(expected.begin(), expected.end()) - expected.begin());
+    // (the last of the species expecting the most, as 1.2.1's `>=` picks it)
+    std::size_t best = 0;
+    for (std::size_t s = 0; s < expected.size(); ++s)
+      if (expected[s] >= expected[best]) best = s;
     ++expected[best];
     if (++sum < population_size) {
       std::fill(expected.begin(), expected.end(), 0);
@@ -179,7 +189,7 @@ Allocation allocate_offspring(const std::vector<Organism>& population_, const st
 void Neat::mutate(Genome& g, Rng& rng) {
   // NEAT 1.2.1 Species::reproduce: a structural mutation, or else the weight / enable mutations.
   if (rng.bernoulli(s_.p_add_node)) {
-    g.mutate_add_node(tracker_, rng);
+    g.mutate_add_node(tracker_, rng, s_.mutation.add_node_old_genes);
   } else if (rng.bernoulli(s_.p_add_link)) {
     g.mutate_add_link(s_.mutation, tracker_, rng);
   } else {
@@ -198,6 +208,10 @@ void Neat::breed(Rng& rng) {
     std::stable_sort(list.begin(), list.end(),
                      [&](std::size_t a, std::size_t b) { return population_[a].fitness > population_[b].fitness; });
   std::erase_if(species_, [&](const Species& sp) { return !members.contains(sp.id); });
+  // The stagnation penalty looks at the improvement age before this generation's update (NEAT 1.2.1
+  // Species::adjust_fitness computes age_debt first).
+  const Allocation allocation = allocate_offspring(population_, species_, s_.population, s_.dropoff_age,
+                                                   highest_last_changed_ >= s_.dropoff_age + 5);
   for (auto& sp : species_) {
     const auto& list = members[sp.id];
     const double best = population_[list.front()].fitness;
@@ -207,8 +221,6 @@ void Neat::breed(Rng& rng) {
     }
     sp.representative = population_[list.front()].genome();
   }
-  const Allocation allocation = allocate_offspring(population_, species_, s_.population, s_.dropoff_age,
-                                                   highest_last_changed_ >= s_.dropoff_age + 5);
   if (allocation.stagnation) {
     highest_last_changed_ = 0;
     for (const std::size_t sp : {allocation.stagnation->first, allocation.stagnation->second})
@@ -220,9 +232,17 @@ void Neat::breed(Rng& rng) {
   next.reserve(static_cast<std::size_t>(s_.population));
   auto add = [&](Genome g) {
     const int sp = speciate(g);
-    next.push_back({next_id_++, std::make_shared<NeatPolicy>(std::move(g)), 0.0, sp});
+    next.push_back({next_id_++, std::make_shared<NeatPolicy>(std::move(g), s_.bias), 0.0, sp});
   };
   const std::vector<Species> old_species = species_;  // new species created while speciating do not breed now
+  // Species by their champion's fitness, best first (1.2.1's sorted_species), for interspecies mating.
+  std::vector<std::size_t> ranked(old_species.size());
+  std::iota(ranked.begin(), ranked.end(), std::size_t{0});
+  std::stable_sort(ranked.begin(), ranked.end(), [&](std::size_t a, std::size_t b) {
+    return population_[members[old_species[a].id].front()].fitness >
+           population_[members[old_species[b].id].front()].fitness;
+  });
+  breeding_ = true;
   for (std::size_t s = 0; s < old_species.size(); ++s) {
     const auto& list = members[old_species[s].id];
     const auto parents =
@@ -230,6 +250,21 @@ void Neat::breed(Rng& rng) {
     const std::size_t pool = std::min(parents, list.size());
     int babies = expected[s];
     if (babies <= 0) continue;
+    if (allocation.stagnation && (s == allocation.stagnation->first || s == allocation.stagnation->second)) {
+      // Population stagnation (1.2.1's super_champ_offspring): every baby is a copy of the champion, 80 % with their
+      // weights mutated and 20 % with a new link, the last one unchanged.
+      for (int left = babies; left > 0; --left) {
+        Genome child = population_[list.front()].genome();
+        if (left > 1) {
+          if (rng.uniform() < 0.8 || s_.p_add_link == 0.0)
+            child.mutate_weights(s_.mutation, rng);
+          else
+            child.mutate_add_link(s_.mutation, tracker_, rng);
+        }
+        add(std::move(child));
+      }
+      continue;
+    }
     if (babies > 5) {  // the champion of a big species goes on unchanged
       add(population_[list.front()].genome());
       --babies;
@@ -242,15 +277,25 @@ void Neat::breed(Rng& rng) {
         add(std::move(child));
         continue;
       }
-      const Organism* dad = &population_[list[rng.below(pool)]];
-      if (rng.bernoulli(s_.p_interspecies) && old_species.size() > 1) {
-        const auto& other = members[old_species[rng.below(old_species.size())].id];
-        dad = &population_[other.front()];
+      const Organism* dad = nullptr;
+      if (!rng.bernoulli(s_.p_interspecies)) {
+        dad = &population_[list[rng.below(pool)]];
+      } else {
+        // Another species' champion, drawn from the ranking by a half-normal (NEAT 1.2.1: gaussrand() / 4, at most
+        // five tries to leave this species, favouring the best species).
+        std::size_t other = s;
+        for (int tries = 0; tries < 5 && other == s; ++tries) {
+          const double mult = std::min(rng.normal(0.0, 1.0) / 4.0, 1.0);
+          const double place = std::floor(mult * (static_cast<double>(ranked.size()) - 1.0) + 0.5);
+          other = ranked[static_cast<std::size_t>(std::max(place, 0.0))];
+        }
+        dad = &population_[members[old_species[other].id].front()];
       }
-      // The fitter parent gives the disjoint and excess genes; on a tie the smaller genome counts as fitter.
+      // The fitter parent gives the disjoint and excess genes; on a tie the smaller genome counts as fitter (the
+      // father's when they are the same size, NEAT 1.2.1's mate_multipoint).
       const bool mom_fitter =
           mom.fitness > dad->fitness ||
-          (mom.fitness == dad->fitness && mom.genome().connections().size() <= dad->genome().connections().size());
+          (mom.fitness == dad->fitness && mom.genome().connections().size() < dad->genome().connections().size());
       Genome child = rng.bernoulli(s_.p_mate_multipoint)
                          ? Genome::crossover_multipoint(mom.genome(), dad->genome(), mom_fitter, rng)
                          : Genome::crossover_average(mom.genome(), dad->genome(), mom_fitter, rng);
@@ -265,7 +310,37 @@ void Neat::breed(Rng& rng) {
   std::map<int, int> count;
   for (const auto& o : population_) ++count[o.species];
   std::erase_if(species_, [&](const Species& sp) { return !count.contains(sp.id); });
-  for (auto& sp : species_) ++sp.age;
+  // Species founded by this generation's offspring do not age in their first generation (NEAT 1.2.1's `novel`).
+  breeding_ = false;
+  for (auto& sp : species_) {
+    if (sp.novel)
+      sp.novel = false;
+    else
+      ++sp.age;
+  }
+}
+
+// The genome a task's goal test (Task::solves) examines this generation, as NEAT 1.2.1's non-Markov pole2_epoch
+// chooses it: species in order of their best fitness now; a species that beat its best fitness ever is unchecked
+// again; the champion of the first unchecked species (of the first species if all are checked), which is then checked.
+std::size_t Neat::goal_candidate() {
+  std::map<int, std::size_t> champion;  // species id → index of its best member
+  for (std::size_t i = 0; i < population_.size(); ++i) {
+    auto [it, fresh] = champion.try_emplace(population_[i].species, i);
+    if (!fresh && population_[i].fitness > population_[it->second].fitness) it->second = i;
+  }
+  std::vector<Species*> order;
+  for (auto& sp : species_)
+    if (champion.contains(sp.id)) order.push_back(&sp);
+  std::stable_sort(order.begin(), order.end(), [&](const Species* a, const Species* b) {
+    return population_[champion.at(a->id)].fitness > population_[champion.at(b->id)].fitness;
+  });
+  for (Species* sp : order)
+    if (population_[champion.at(sp->id)].fitness > sp->max_fitness_ever) sp->checked = false;
+  auto first = std::find_if(order.begin(), order.end(), [](const Species* sp) { return !sp->checked; });
+  Species* chosen = first != order.end() ? *first : order.front();
+  chosen->checked = true;
+  return champion.at(chosen->id);
 }
 
 GenerationReport Neat::run_generation(RunContext& ctx, int generation) {
@@ -276,6 +351,7 @@ GenerationReport Neat::run_generation(RunContext& ctx, int generation) {
     Rng point_rng = Rng::stream(ctx.seed, {tag("neat/points"), g});
     if (s_.point_gap > 0) points_.replace(starts_of(ctx.task, "neat"), s_.point_gap, point_rng);
   }
+  const std::uint64_t evaluations_before = ctx.evaluator.counts().evaluations;
   const OutcomeTable table = evaluate(ctx);
   std::size_t best = 0;
   double mean = 0.0;
@@ -293,6 +369,16 @@ GenerationReport Neat::run_generation(RunContext& ctx, int generation) {
           solved_ = true;
           break;
         }
+    // A goal that is a test of its own (the non-Markov double pole): one candidate a generation, counted as solved
+    // at its own evaluation (NEAT 1.2.1: pop_size · (gen − 1) + the winner's number).
+    if (!sp && !solved_ && ctx.task.has_goal()) {
+      const std::size_t c = goal_candidate();
+      if (ctx.task.solves(*population_[c].policy)) {
+        best = c;
+        solved_ = true;
+        ctx.evaluator.record_solution(evaluations_before + (c + 1) * table.num_points);
+      }
+    }
   }
   champion_ = population_[best].policy;
   champion_fitness_ = population_[best].fitness;
@@ -327,7 +413,8 @@ nlohmann::json Neat::save_state() const {
                        {"age", sp.age},
                        {"age_of_last_improvement", sp.age_of_last_improvement},
                        {"max_fitness_ever", sp.max_fitness_ever},
-                       {"representative", sp.representative.to_json()}});
+                       {"representative", sp.representative.to_json()},
+                       {"checked", sp.checked}});
   return {{"points", points_.to_json()},
           {"population", pop},
           {"species", species},
@@ -354,7 +441,8 @@ void Neat::load_state(const nlohmann::json& state, RunContext& ctx) {
   for (const auto& sp : state.at("species"))
     species_.push_back({json_int<int>(sp.at("id")), json_int<int>(sp.at("age")),
                         json_int<int>(sp.at("age_of_last_improvement")), sp.at("max_fitness_ever").get<double>(),
-                        Genome::from_json(sp.at("representative"))});
+                        Genome::from_json(sp.at("representative")),
+                        sp.contains("checked") && sp.at("checked").get<bool>()});
   population_.clear();
   std::set<std::uint64_t> ids;
   for (const auto& o : state.at("population")) {
@@ -367,7 +455,7 @@ void Neat::load_state(const nlohmann::json& state, RunContext& ctx) {
     const int sp = json_int<int>(o.at("species"));
     if (std::none_of(species_.begin(), species_.end(), [&](const Species& s) { return s.id == sp; }))
       throw UsageError(fmt::format("neat checkpoint: organism in unknown species {}", sp));
-    population_.push_back({id, std::make_shared<NeatPolicy>(std::move(g)), o.at("fitness").get<double>(), sp});
+    population_.push_back({id, std::make_shared<NeatPolicy>(std::move(g), s_.bias), o.at("fitness").get<double>(), sp});
   }
   if (static_cast<int>(population_.size()) != s_.population) throw UsageError("neat checkpoint: wrong population size");
   champion_.reset();

@@ -32,6 +32,7 @@ struct Settings {
   double p_weights, p_toggle, p_reenable, p_add_node, p_add_link;
   double p_mate_only, p_mutate_only, p_interspecies, p_mate_multipoint;
   int dropoff_age;
+  double bias;
   bool stop_when_solved;
 };
 
@@ -52,6 +53,8 @@ struct Species {
   int age_of_last_improvement = 0;
   double max_fitness_ever = 0.0;
   Genome representative;  // the best member of the last evaluated generation
+  bool checked = false;   // its champion went through the task's goal test and the species has not improved since
+  bool novel = false;     // founded by offspring during breeding; does not age in that generation
 };
 
 // Offspring per species of an evaluated population (NEAT 1.2.1 Population::epoch), in the order of `species`; sums
@@ -87,6 +90,7 @@ class Neat final : public Algorithm {
   void breed(Rng& rng);
   void mutate(Genome& g, Rng& rng);
   int speciate(const Genome& g);
+  std::size_t goal_candidate();
   OutcomeTable evaluate(RunContext& ctx);
 
   Settings s_;
@@ -100,7 +104,8 @@ class Neat final : public Algorithm {
   int highest_last_changed_ = 0;
   std::shared_ptr<const NeatPolicy> champion_;
   double champion_fitness_ = 0.0;
-  bool solved_ = false;  // stop_when_solved: a genome solved the task's success point
+  bool solved_ = false;    // stop_when_solved: a genome solved the task's success point
+  bool breeding_ = false;  // inside breed(): a species founded now is novel
 };
 
 }  // namespace neuroevo::neat

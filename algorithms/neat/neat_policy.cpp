@@ -1,21 +1,46 @@
 #include "neat/neat_policy.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include "neuroevo/errors.hpp"
 
 namespace neuroevo::neat {
 namespace {
 
-// All lanes of a batch start their episodes together and activate in lockstep (Network::activate_batch).
+// All lanes of a batch start their episodes together and activate in lockstep (Network::activate_batch), sharing one
+// set of active-node flags. A flush of some lanes only (their trials began at different decisions) ends the lockstep:
+// from then on each lane runs the scalar activation on its own state, which gives the same values bit for bit.
 class NeatController final : public Controller {
  public:
   NeatController(const Network& net, int lanes)
       : net_(net),
         state_(net.new_batch(static_cast<std::size_t>(lanes))),
         input_(static_cast<std::size_t>(net.inputs()) * state_.padded, 0.0),
-        output_(static_cast<std::size_t>(net.outputs()) * state_.padded, 0.0) {}
+        output_(static_cast<std::size_t>(net.outputs()) * state_.padded, 0.0),
+        running_(static_cast<std::size_t>(lanes), 1) {}
+
+  void flush(std::span<const std::uint8_t> lanes) override {
+    bool any = false, all = true;
+    for (std::size_t lane = 0; lane < state_.lanes; ++lane) {
+      const bool flushed = lane < lanes.size() && lanes[lane] != 0;
+      any = any || flushed;
+      all = all && (flushed || running_[lane] == 0);  // a finished lane's state is never read again
+    }
+    if (!any) return;
+    if (all && single_.empty()) {
+      net_.reset(state_);
+      return;
+    }
+    if (single_.empty()) split();
+    for (std::size_t lane = 0; lane < state_.lanes; ++lane)
+      if (lane < lanes.size() && lanes[lane] != 0) net_.reset(single_[lane]);
+  }
 
   void act(const Observations& obs, std::span<const std::uint8_t> active, ActionBatch& actions) override {
-    activate(obs);
+    std::copy(active.begin(), active.end(), running_.begin());
+    activate(obs, active);
     const ActionSpace& space = actions.space;
     for (std::size_t lane = 0; lane < state_.lanes; ++lane) {
       if (active[lane] == 0) continue;
@@ -33,13 +58,33 @@ class NeatController final : public Controller {
   }
 
  private:
-  // Every lane advances, finished ones included: their values are never read again, and keeping all lanes in step
-  // is what lets them share one set of active-node flags.
-  void activate(const Observations& obs) {
-    for (int j = 0; j < net_.inputs(); ++j)
-      for (std::size_t lane = 0; lane < state_.lanes; ++lane)
-        input_[static_cast<std::size_t>(j) * state_.padded + lane] = obs(static_cast<Eigen::Index>(lane), j);
-    net_.activate_batch(state_, input_.data(), output_.data());
+  // In lockstep every lane advances, finished ones included: their values are never read again, and keeping all
+  // lanes in step is what lets them share one set of active-node flags. Split lanes run while active.
+  void activate(const Observations& obs, std::span<const std::uint8_t> active) {
+    const auto n_in = static_cast<std::size_t>(net_.inputs());
+    if (single_.empty()) {
+      for (std::size_t j = 0; j < n_in; ++j)
+        for (std::size_t lane = 0; lane < state_.lanes; ++lane)
+          input_[j * state_.padded + lane] = obs(static_cast<Eigen::Index>(lane), static_cast<Eigen::Index>(j));
+      net_.activate_batch(state_, input_.data(), output_.data());
+      return;
+    }
+    std::vector<double> in(n_in), got(static_cast<std::size_t>(net_.outputs()));
+    for (std::size_t lane = 0; lane < state_.lanes; ++lane) {
+      if (active[lane] == 0) continue;
+      for (std::size_t j = 0; j < n_in; ++j) in[j] = obs(static_cast<Eigen::Index>(lane), static_cast<Eigen::Index>(j));
+      net_.activate(single_[lane], in, got);
+      for (std::size_t k = 0; k < got.size(); ++k) output_[k * state_.padded + lane] = got[k];
+    }
+  }
+  // Each lane's state from the shared batch state.
+  void split() {
+    const auto nodes = static_cast<std::size_t>(net_.size());
+    single_.assign(state_.lanes, net_.new_state());
+    for (std::size_t lane = 0; lane < state_.lanes; ++lane) {
+      for (std::size_t i = 0; i < nodes; ++i) single_[lane].activation[i] = state_.activation[i * state_.padded + lane];
+      single_[lane].active = state_.active;
+    }
   }
   double out(std::size_t k, std::size_t lane) const { return output_[k * state_.padded + lane]; }
 
@@ -47,6 +92,8 @@ class NeatController final : public Controller {
   Network::BatchState state_;
   std::vector<double> input_;
   std::vector<double> output_;
+  std::vector<std::uint8_t> running_;   // the lanes active at the last decision
+  std::vector<Network::State> single_;  // per-lane states once the lanes left lockstep; empty before
 };
 
 }  // namespace
@@ -58,13 +105,16 @@ std::unique_ptr<Controller> NeatPolicy::controller(int lanes) const {
 nlohmann::json NeatPolicy::to_json() const {
   nlohmann::json j = genome_.to_json();
   j["kind"] = kind();
+  if (bias_ != 1.0) j["bias"] = bias_;  // absent: 1, as every policy of the first edition
   return j;
 }
 
 NeatPolicy NeatPolicy::load(const nlohmann::json& j) {
   Genome g = Genome::from_json(j);
   if (g.inputs() < 1 || g.outputs() < 1) throw UsageError("NEAT genome: needs at least one input and one output");
-  return NeatPolicy(std::move(g));
+  const double bias = j.contains("bias") ? j.at("bias").get<double>() : 1.0;
+  if (!std::isfinite(bias)) throw UsageError("NEAT genome: the bias is not a finite number");
+  return NeatPolicy(std::move(g), bias);
 }
 
 }  // namespace neuroevo::neat

@@ -11,7 +11,9 @@ namespace neuroevo::neat {
 
 class NeatPolicy final : public Policy {
  public:
-  explicit NeatPolicy(Genome genome) : genome_(std::move(genome)), network_(genome_) {}
+  // `bias`: the bias node's value (1 by default; NEAT 1.2.1's double pole feeds 0.5).
+  explicit NeatPolicy(Genome genome, double bias = 1.0)
+      : genome_(std::move(genome)), bias_(bias), network_(genome_, bias) {}
 
   std::string kind() const override { return "neat_genome"; }
   int observation_size() const override { return network_.inputs(); }
@@ -24,9 +26,11 @@ class NeatPolicy final : public Policy {
 
   const Genome& genome() const { return genome_; }
   const Network& network() const { return network_; }
+  double bias() const { return bias_; }
 
  private:
   Genome genome_;
+  double bias_;
   Network network_;
 };
 

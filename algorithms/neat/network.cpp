@@ -24,7 +24,7 @@ simd::Batch steepened_sigmoid(const simd::Batch& x) {
   return sigmoid(x);
 }
 
-Network::Network(const Genome& genome) {
+Network::Network(const Genome& genome, double bias) : bias_(bias) {
   std::map<int, int> index;  // node id → index
   auto place = [&](NodeType type) {
     for (const auto& n : genome.nodes())
@@ -69,7 +69,7 @@ bool Network::propagate(double* activation, std::uint8_t* active, double* sum, s
   std::fill_n(active, inputs_, std::uint8_t{1});
   if (bias_index_ >= 0) {
     const auto b = static_cast<std::size_t>(bias_index_);
-    std::fill_n(node(activation, b), w, 1.0);
+    std::fill_n(node(activation, b), w, bias_);
     active[b] = 1;
   }
   auto outputs_off = [&] {
@@ -131,6 +131,11 @@ Network::BatchState Network::new_batch(std::size_t lanes) const {
   s.sum.assign(types_.size() * s.padded, 0.0);
   s.reached.assign(types_.size(), 0);
   return s;
+}
+
+void Network::reset(BatchState& s) const {
+  std::fill(s.activation.begin(), s.activation.end(), 0.0);
+  std::fill(s.active.begin(), s.active.end(), std::uint8_t{0});
 }
 
 bool Network::activate_batch(BatchState& s, const double* input, double* output) const {

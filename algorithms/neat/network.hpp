@@ -1,6 +1,7 @@
 #pragma once
-// The network a NEAT genome decodes into (SPEC §6): sensors (inputs and a bias fixed at 1), outputs and hidden
-// nodes joined by the enabled connections, steepened sigmoid 1/(1 + e^(−4.924273 x)), synchronous update.
+// The network a NEAT genome decodes into (SPEC §6): sensors (inputs and a bias node holding a constant, 1 by default),
+// outputs and hidden nodes joined by the enabled connections, steepened sigmoid 1/(1 + e^(−4.924273 x)), synchronous
+// update.
 //
 // Activation follows NEAT 1.2.1's Network::activate: in one pass every non-sensor node sums weight × activation
 // over its incoming links from nodes that are already active (sensors always are) and then all of them take their
@@ -25,7 +26,8 @@ simd::Batch steepened_sigmoid(const simd::Batch& x);
 
 class Network {
  public:
-  explicit Network(const Genome& genome);
+  // `bias`: the value the bias node holds (NEAT 1.2.1 feeds 1.0 on XOR, 0.5 on double pole).
+  explicit Network(const Genome& genome, double bias = 1.0);
 
   int inputs() const { return inputs_; }
   int outputs() const { return outputs_; }
@@ -50,6 +52,8 @@ class Network {
     std::vector<std::uint8_t> reached;
   };
   BatchState new_batch(std::size_t lanes) const;
+  // Every lane back to the start of an episode (all activations 0, no node active).
+  void reset(BatchState& s) const;
   // One decision for every lane: `input` holds inputs() columns of `padded` values (column j = input j of each
   // lane), `output` receives outputs() columns of `padded` values. Returns false as `activate` does.
   bool activate_batch(BatchState& s, const double* input, double* output) const;
@@ -69,6 +73,7 @@ class Network {
   bool propagate(double* activation, std::uint8_t* active, double* sum, std::uint8_t* reached, std::size_t w,
                  const double* input, double* output) const;
   int bias_index_ = -1;
+  double bias_ = 1.0;
 };
 
 }  // namespace neuroevo::neat

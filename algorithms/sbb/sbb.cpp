@@ -216,7 +216,7 @@ GenerationReport Sbb::run_generation(RunContext& ctx, int generation) {
 
   // A level that ends with a solving champion can end the run (SPEC §5).
   if (s_.stop_when_solved && (generation + 1) % s_.generations == 0)
-    finished_early_ = solves_success_point(ctx.task, *champion_);
+    finished_early_ = ctx.task.has_goal() && ctx.task.solves(*champion_);
   double host_size = 0.0;
   for (const auto& h : hosts_) host_size += static_cast<double>(h.members.size());
   return {champion_fitness_,

@@ -133,7 +133,11 @@ std::vector<Outcome> Evaluator::judge(std::span<const Policy* const> policies, s
 }
 
 void Evaluator::record_solution() {
-  if (!counts_.evaluations_to_solve) counts_.evaluations_to_solve = counts_.evaluations;
+  record_solution(counts_.evaluations);
+}
+
+void Evaluator::record_solution(std::uint64_t at_evaluations) {
+  if (!counts_.evaluations_to_solve) counts_.evaluations_to_solve = std::min(at_evaluations, counts_.evaluations);
 }
 
 void Evaluator::retain(std::span<const std::uint64_t> live_policies, std::span<const IdentifiedPoint> live_points) {

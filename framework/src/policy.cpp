@@ -2,6 +2,11 @@
 
 namespace neuroevo {
 
+void decide(Controller& controller, const EpisodeBatch& batch, ActionBatch& actions) {
+  if (const auto fresh = batch.new_trial(); !fresh.empty()) controller.flush(fresh);
+  controller.act(batch.observations(), batch.active(), actions);
+}
+
 bool Policy::supports(const ActionSpace& space) const {
   return space.is_discrete() && space.size() == action_count();
 }

@@ -89,7 +89,7 @@ std::vector<Outcome> run_episodes(const Task& task, const Policy& policy, std::s
     auto controller = policy.controller(batch->lanes());
     ActionBatch actions(space, batch->lanes());
     while (batch->any_active()) {
-      controller->act(batch->observations(), batch->active(), actions);
+      decide(*controller, *batch, actions);
       batch->step(actions);
     }
     for (int lane = 0; lane < batch->lanes(); ++lane) outcomes.push_back(batch->outcome(lane));
@@ -100,6 +100,10 @@ std::vector<Outcome> run_episodes(const Task& task, const Policy& policy, std::s
 bool solves_success_point(const Task& task, const Policy& policy) {
   const auto point = task.success_point();
   return point && run_episodes(task, policy, std::span<const Point>(&*point, 1)).front().solved;
+}
+
+bool Task::solves(const Policy& policy) const {
+  return solves_success_point(*this, policy);
 }
 
 std::vector<Point> default_points(const Task& task) {

@@ -8,7 +8,7 @@
 namespace neuroevo {
 
 Table trajectory(const Task& task, const Point& start,
-                 const std::function<bool(const Observations&, ActionBatch&)>& choose, Outcome* outcome) {
+                 const std::function<bool(const EpisodeBatch&, ActionBatch&)>& choose, Outcome* outcome) {
   const std::array<Point, 1> points{start};
   auto batch = task.start(points);
   Table table;
@@ -17,7 +17,7 @@ Table trajectory(const Task& task, const Point& start,
   ActionBatch action(task.action_space(), 1);
   std::vector<double> row(table.columns.size());
   while (batch->any_active()) {
-    if (!choose(batch->observations(), action)) break;
+    if (!choose(*batch, action)) break;
     batch->step(action);
     row[0] = batch->outcome(0).steps;
     batch->info(0, std::span<double>(row).subspan(1));
@@ -29,9 +29,8 @@ Table trajectory(const Task& task, const Point& start,
 
 Table policy_trajectory(const Task& task, const Policy& policy, const Point& start) {
   auto controller = policy.controller(1);
-  const std::array<std::uint8_t, 1> active{1};
-  return trajectory(task, start, [&](const Observations& obs, ActionBatch& action) {
-    controller->act(obs, active, action);
+  return trajectory(task, start, [&](const EpisodeBatch& batch, ActionBatch& action) {
+    decide(*controller, batch, action);
     return true;
   });
 }

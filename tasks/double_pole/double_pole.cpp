@@ -1,9 +1,14 @@
 #include "double_pole/double_pole.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
 #include <vector>
 
+#include <fmt/format.h>
+
+#include "neuroevo/policy.hpp"
 #include "neuroevo/registry.hpp"
 
 namespace neuroevo::double_pole {
@@ -50,16 +55,36 @@ bool failed(const State& s) {
 
 namespace {
 
+// How an episode is scored.
+enum class Scoring : std::uint8_t {
+  Steps,  // decisions balanced / max_steps (Markov training; solved after max_steps)
+  Gruau,  // the damping fitness of Gruau et al. (1996) as NEAT 1.2.1 computes it (non-Markov training)
+};
+
+// The damping fitness (NEAT 1.2.1 CartPole::evalNet, non-Markov case): 0.1 · balanced / 1000, plus, once more than
+// 100 decisions were balanced, 0.9 · 0.75 / J, where J sums |x| + |ẋ| + |θ1| + |θ̇1| over the states after the
+// last 100 balanced decisions (the state of a failing decision is left out). A policy that keeps the cart and the
+// long pole still scores high; one that balances by jiggling scores low.
+double gruau_fitness(int balanced, double jiggle) {
+  const double time = 0.1 * (static_cast<double>(balanced) / 1000.0);
+  return balanced > 100 ? time + 0.9 * (0.75 / jiggle) : time;
+}
+
+constexpr std::size_t kJiggleWindow = 100;
+
 class PoleBatch final : public EpisodeBatch {
  public:
-  PoleBatch(const Physics& p, int max_steps, std::span<const Point> points)
+  PoleBatch(const Physics& p, bool velocities, Scoring scoring, int max_steps, std::span<const Point> points)
       : p_(p),
+        velocities_(velocities),
+        scoring_(scoring),
         max_steps_(max_steps),
         state_(points.size()),
-        obs_(static_cast<Eigen::Index>(points.size()), 6),
+        obs_(static_cast<Eigen::Index>(points.size()), velocities ? 6 : 3),
         active_(points.size(), 1),
         steps_(points.size(), 0),
-        last_(points.size(), 0.0) {
+        last_(points.size(), 0.0),
+        jiggle_(scoring == Scoring::Gruau ? points.size() : 0) {
     for (std::size_t i = 0; i < points.size(); ++i) {
       const auto& v = points[i].values;
       state_[i] = {0, 0, 0, 0, 0, 0};
@@ -81,6 +106,11 @@ class PoleBatch final : public EpisodeBatch {
         last_[i] = 0.0;
         continue;
       }
+      if (scoring_ == Scoring::Gruau) {
+        const auto& s = state_[i];
+        jiggle_[i][static_cast<std::size_t>(steps_[i]) % kJiggleWindow] =
+            std::abs(s[0]) + std::abs(s[1]) + std::abs(s[2]) + std::abs(s[3]);
+      }
       ++steps_[i];
       last_[i] = 1.0 / max_steps_;
       if (steps_[i] >= max_steps_) active_[i] = 0;
@@ -89,7 +119,11 @@ class PoleBatch final : public EpisodeBatch {
   double last_reward(int lane) const override { return last_[static_cast<std::size_t>(lane)]; }
   Outcome outcome(int lane) const override {
     const auto i = static_cast<std::size_t>(lane);
-    return {static_cast<double>(steps_[i]) / max_steps_, steps_[i] >= max_steps_, std::max(steps_[i], 1)};
+    const int balanced = steps_[i];
+    if (scoring_ == Scoring::Steps)
+      return {static_cast<double>(balanced) / max_steps_, balanced >= max_steps_, std::max(balanced, 1)};
+    // NEAT 1.2.1 counts a test start as balanced at 999 of its 1 000 decisions (a failure on the last one passes).
+    return {gruau_fitness(balanced, jiggle(i)), balanced >= max_steps_ - 1, std::max(balanced, 1)};
   }
   std::vector<std::string> info_names() const override { return {"x", "dx", "theta1", "dtheta1", "theta2", "dtheta2"}; }
   void info(int lane, std::span<double> out) const override {
@@ -100,6 +134,12 @@ class PoleBatch final : public EpisodeBatch {
   void observe(std::size_t i) {
     const auto& s = state_[i];
     const auto r = static_cast<Eigen::Index>(i);
+    if (!velocities_) {  // NEAT 1.2.1's non-Markov inputs: positions only
+      obs_(r, 0) = s[0] / 4.8;
+      obs_(r, 1) = s[2] / 0.52;
+      obs_(r, 2) = s[4] / 0.52;
+      return;
+    }
     obs_(r, 0) = s[0] / 4.8;
     obs_(r, 1) = s[1] / 2.0;
     obs_(r, 2) = s[2] / 0.52;
@@ -107,13 +147,24 @@ class PoleBatch final : public EpisodeBatch {
     obs_(r, 4) = s[4] / 0.52;
     obs_(r, 5) = s[5] / 2.0;
   }
+  // J over the last (up to) 100 balanced states, oldest first.
+  double jiggle(std::size_t i) const {
+    const auto n = static_cast<std::size_t>(steps_[i]);
+    const std::size_t count = std::min(n, kJiggleWindow);
+    double sum = 0.0;
+    for (std::size_t k = n - count; k < n; ++k) sum += jiggle_[i][k % kJiggleWindow];
+    return sum;
+  }
   Physics p_;
+  bool velocities_;
+  Scoring scoring_;
   int max_steps_;
   std::vector<State> state_;
   Observations obs_;
   std::vector<std::uint8_t> active_;
   std::vector<int> steps_;
   std::vector<double> last_;
+  std::vector<std::array<double, kJiggleWindow>> jiggle_;
 };
 
 struct Settings {
@@ -121,6 +172,7 @@ struct Settings {
   double start_angle;
 };
 
+// The classic start: the long pole at start_angle (4°, 0.07 rad), everything else at rest (NEAT 1.2.1).
 class DoublePoleTask final : public Task, public Starts {
  public:
   explicit DoublePoleTask(const Settings& s) : max_steps_(s.max_steps), start_angle_(s.start_angle) {}
@@ -132,10 +184,9 @@ class DoublePoleTask final : public Task, public Starts {
   ActionSpace action_space() const override { return ActionSpace::box({0.0}, {1.0}); }
   int max_steps() const override { return max_steps_; }
   std::unique_ptr<EpisodeBatch> start(std::span<const Point> points) const override {
-    return std::make_unique<PoleBatch>(Physics{}, max_steps_, points);
+    return std::make_unique<PoleBatch>(Physics{}, true, Scoring::Steps, max_steps_, points);
   }
   const Starts* starts() const override { return this; }
-  // The classic start: the long pole at 4° (0.07 rad), everything else at rest (NEAT 1.2.1).
   Point initial_point(Rng& /*rng*/) const override { return standard(); }
   Point offspring_point(std::span<const Point> /*survivors*/, Rng& /*rng*/) const override { return standard(); }
   std::vector<Point> test_points() const override { return {standard()}; }
@@ -145,6 +196,89 @@ class DoublePoleTask final : public Task, public Starts {
   Point standard() const { return Point{{0.0, 0.0, start_angle_, 0.0, 0.0, 0.0}}; }
   int max_steps_;
   double start_angle_;
+};
+
+struct NvSettings {
+  int max_steps;
+  int long_steps;
+  int required;
+  double start_angle;
+};
+
+// Episodes without velocity inputs (the harder, non-Markov benchmark): one episode of the standard start scored by the
+// damping fitness trains; the goal is NEAT 1.2.1's two tests (Stanley & Miikkulainen 2002 §4.2): balance
+// `long_steps` (100 000) decisions from the standard start, then at least `required` (200) of the 625 test starts for
+// max_steps (1 000) decisions each.
+class DoublePoleNvTask final : public Task, public Starts {
+ public:
+  explicit DoublePoleNvTask(const NvSettings& s) : s_(s) {}
+  int observation_size() const override { return 3; }
+  std::vector<std::string> observation_names() const override { return {"x/4.8", "theta1/0.52", "theta2/0.52"}; }
+  ActionSpace action_space() const override { return ActionSpace::box({0.0}, {1.0}); }
+  int max_steps() const override { return s_.max_steps; }
+  // The damping fitness has no upper bound (J may be arbitrarily small).
+  std::pair<double, double> fitness_range() const override { return {0.0, std::numeric_limits<double>::infinity()}; }
+  std::unique_ptr<EpisodeBatch> start(std::span<const Point> points) const override {
+    return std::make_unique<PoleBatch>(Physics{}, false, Scoring::Gruau, s_.max_steps, points);
+  }
+  const Starts* starts() const override { return this; }
+  Point initial_point(Rng& /*rng*/) const override { return standard(); }
+  Point offspring_point(std::span<const Point> /*survivors*/, Rng& /*rng*/) const override { return standard(); }
+  // The generalization test (NEAT 1.2.1 pole2_epoch): x, ẋ, θ1, θ̇1 each at 0.05, 0.25, 0.5, 0.75 and 0.95 of
+  // ±2.16 m, ±1.35 m/s, ±3.6° and ±8.6°/s, the short pole at rest: 5^4 = 625 starts.
+  std::vector<Point> test_points() const override {
+    constexpr std::array<double, 5> kFractions{0.05, 0.25, 0.5, 0.75, 0.95};
+    std::vector<Point> points;
+    points.reserve(625);
+    for (const double a : kFractions)
+      for (const double b : kFractions)
+        for (const double c : kFractions)
+          for (const double d : kFractions)
+            points.push_back(Point{{a * 4.32 - 2.16, b * 2.70 - 1.35, c * 0.12566304 - 0.06283152,
+                                    d * 0.30019504 - 0.15009752, 0.0, 0.0}});
+    return points;
+  }
+  bool has_goal() const override { return true; }
+  bool solves(const Policy& policy) const override {
+    return long_test(policy) && generalization(policy) >= s_.required;
+  }
+  TaskReport report(const Policy& champion) const override {
+    TaskReport r;
+    const bool long_ok = long_test(champion);
+    const int general = generalization(champion);
+    r.metrics = {{"long_test_passed", long_ok}, {"generalization", general}};
+    r.headline =
+        fmt::format("long test ({} decisions): {}; generalization: {} of 625 test starts balanced{}", s_.long_steps,
+                    long_ok ? "passed" : "failed", general, long_ok && general >= s_.required ? " (solved)" : "");
+    return r;
+  }
+
+ private:
+  Point standard() const { return Point{{0.0, 0.0, s_.start_angle, 0.0, 0.0, 0.0}}; }
+  bool long_test(const Policy& policy) const {
+    const std::array<Point, 1> start{standard()};
+    PoleBatch batch(Physics{}, false, Scoring::Steps, s_.long_steps, start);
+    return play(policy, batch).front().solved;
+  }
+  int generalization(const Policy& policy) const {
+    const auto points = test_points();
+    int solved = 0;
+    for (const Outcome& o : run_episodes(*this, policy, points)) solved += o.solved ? 1 : 0;
+    return solved;
+  }
+  // One batch to its end.
+  static std::vector<Outcome> play(const Policy& policy, EpisodeBatch& batch) {
+    auto controller = policy.controller(batch.lanes());
+    ActionBatch actions(ActionSpace::box({0.0}, {1.0}), batch.lanes());
+    while (batch.any_active()) {
+      decide(*controller, batch, actions);
+      batch.step(actions);
+    }
+    std::vector<Outcome> outcomes;
+    for (int lane = 0; lane < batch.lanes(); ++lane) outcomes.push_back(batch.outcome(lane));
+    return outcomes;
+  }
+  NvSettings s_;
 };
 
 }  // namespace
@@ -157,6 +291,18 @@ void register_double_pole(Registrar& r) {
             "Initial angle of the long pole (rad); 0.07 ≈ 4° as in NEAT.");
   r.add_task("double_pole", "Markov double pole balancing with velocities (Wieland; NEAT 1.2.1 equations)", s,
              [](const Settings& x) { return std::make_unique<DoublePoleTask>(x); });
+  SettingsSchema<NvSettings> nv;
+  nv.integer("max_steps", &NvSettings::max_steps, 1000, 101, 10000000,
+             "Decisions of a training episode and of each generalization start (NEAT 1.2.1: 1 000).")
+      .integer("long_steps", &NvSettings::long_steps, 100000, 1, 100000000,
+               "Decisions the goal's first test balances from the standard start (NEAT 1.2.1: 100 000).")
+      .integer("generalization_required", &NvSettings::required, 200, 0, 625,
+               "Test starts (of 625) the goal's second test must balance (NEAT 1.2.1: 200).")
+      .real("start_angle", &NvSettings::start_angle, 0.07, -0.6, 0.6,
+            "Initial angle of the long pole (rad); 0.07 ≈ 4° as in NEAT.");
+  r.add_task("double_pole_nv",
+             "Non-Markov double pole balancing (no velocity inputs; Gruau's damping fitness, NEAT 1.2.1's tests)", nv,
+             [](const NvSettings& x) { return std::make_unique<DoublePoleNvTask>(x); });
 }
 
 }  // namespace neuroevo::double_pole

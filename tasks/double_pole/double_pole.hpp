@@ -5,6 +5,10 @@
 // with force (a − 0.5) · 20 N. Each decision integrates two RK4 steps of 0.01 s. The episode fails when the cart
 // leaves ±2.4 m or a pole leans more than 36°; it is solved after `max_steps` decisions (100 000) balanced.
 // Observations: x/4.8, ẋ/2, θ1/0.52, θ̇1/2, θ2/0.52, θ̇2/2. Outcome: decisions balanced / max_steps.
+//
+// double_pole_nv: the same cart without velocity inputs (x/4.8, θ1/0.52, θ2/0.52), NEAT 1.2.1's non-Markov setup:
+// training episodes of 1 000 decisions scored by Gruau's damping fitness; the goal is balancing 100 000 decisions
+// from the standard start and then at least 200 of 625 test starts for 1 000 decisions (Stanley & Miikkulainen 2002).
 #include <array>
 
 namespace neuroevo::double_pole {

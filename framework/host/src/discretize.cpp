@@ -19,6 +19,7 @@ class DiscretizedBatch final : public EpisodeBatch {
   int lanes() const override { return inner_->lanes(); }
   const Observations& observations() const override { return inner_->observations(); }
   std::span<const std::uint8_t> active() const override { return inner_->active(); }
+  std::span<const std::uint8_t> new_trial() const override { return inner_->new_trial(); }
   void step(const ActionBatch& actions) override {
     const auto active = inner_->active();
     for (std::size_t i = 0; i < active.size(); ++i) {
@@ -62,6 +63,7 @@ class LevelPolicy final : public Policy {
           inner_(std::move(inner)),
           chosen_(task.action_space(), lanes),
           row_(static_cast<std::size_t>(task.inner().action_space().size())) {}
+    void flush(std::span<const std::uint8_t> lanes) override { inner_->flush(lanes); }
     void act(const Observations& obs, std::span<const std::uint8_t> active, ActionBatch& actions) override {
       inner_->act(obs, active, chosen_);
       for (std::size_t i = 0; i < active.size(); ++i) {
@@ -121,6 +123,10 @@ void DiscretizedTask::values(int a, std::span<double> out) const {
 
 std::unique_ptr<EpisodeBatch> DiscretizedTask::start(std::span<const Point> points) const {
   return std::make_unique<DiscretizedBatch>(*this, inner_->start(points), box_);
+}
+
+bool DiscretizedTask::solves(const Policy& policy) const {
+  return inner_->solves(LevelPolicy(*this, policy));
 }
 
 TaskReport DiscretizedTask::report(const Policy& champion) const {

@@ -210,10 +210,10 @@ class SingleRun {
   }
 
   // SPEC §2 evaluations_to_solve: the evaluator sees solving outcomes on the success point among the training points;
-  // a champion that solves it without that point being in the sample is caught here, once per generation (a
-  // diagnostic episode, not counted in `episodes`).
+  // a champion that solves it without that point being in the sample, or that passes a task's goal test of its own
+  // (Task::solves), is caught here, once per generation (diagnostic episodes, not counted in `episodes`).
   void check_solution() {
-    if (!evaluator_.counts().evaluations_to_solve && solves_success_point(*task_, algorithm_->champion()))
+    if (!evaluator_.counts().evaluations_to_solve && task_->has_goal() && task_->solves(algorithm_->champion()))
       evaluator_.record_solution();
   }
 
@@ -321,8 +321,8 @@ class SingleRun {
                         {"simulation_steps", c.simulation_steps},
                         {"wall_seconds", wall},
                         {"champion_fitness", algorithm_->champion_fitness()}};
-    if (task_->success_point()) {
-      s["solved"] = solves_success_point(*task_, champion);
+    if (task_->has_goal()) {
+      s["solved"] = task_->solves(champion);
       s["evaluations_to_solve"] =
           c.evaluations_to_solve ? nlohmann::json(*c.evaluations_to_solve) : nlohmann::json(nullptr);
     }

@@ -71,6 +71,9 @@ class Evaluator {
   // Records that a solving policy exists now (found outside `evaluate`, e.g. the champion checked on the task's
   // success point): sets evaluations_to_solve to the current count unless it is already set.
   void record_solution();
+  // The same at a given count (≤ the current one): an algorithm that knows which of its evaluations found the
+  // solver (NEAT 1.2.1 counts up to the winner within its generation).
+  void record_solution(std::uint64_t at_evaluations);
   int threads() const { return threads_; }
   const Task& task() const { return task_; }
 

@@ -14,7 +14,7 @@
 
 // Bumped whenever a public interface a plug-in compiles against changes incompatibly.
 // 2: Task API with action spaces and optional capabilities; Registrar entry point; settings declared once.
-#define NEUROEVO_PLUGIN_ABI_VERSION 2u
+#define NEUROEVO_PLUGIN_ABI_VERSION 3u
 
 #define NEUROEVO_PLUGIN(fn)                                                                                 \
   extern "C" __attribute__((visibility("default"))) std::uint32_t neuroevo_plugin_abi_version() {           \

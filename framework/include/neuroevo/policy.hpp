@@ -19,7 +19,13 @@ class Controller {
   // Fills the actions of every lane i with active[i] != 0: `actions.index` for a discrete space, the rows of
   // `actions.values` for a box (other entries are left unspecified).
   virtual void act(const Observations& obs, std::span<const std::uint8_t> active, ActionBatch& actions) = 0;
+  // Forgets the state carried for every lane i with lanes[i] != 0 (its task began a new trial there,
+  // EpisodeBatch::new_trial). Controllers without state ignore it.
+  virtual void flush(std::span<const std::uint8_t> /*lanes*/) {}
 };
+
+// One decision of a driver loop: flushes the lanes the batch starts a new trial on, then asks for the actions.
+void decide(Controller& controller, const EpisodeBatch& batch, ActionBatch& actions);
 
 class Policy {
  public:

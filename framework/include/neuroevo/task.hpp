@@ -7,6 +7,8 @@
 //   starts()         a start distribution (initial points, offspring of surviving points, a test set): what a point
 //                    population draws from (SBB, NEAT). A task without one runs every episode from its own start.
 //   success_point()  the start whose solved outcome means the task is solved (SPEC §2 `solved`).
+//   has_goal(), solves()  the goal as a test of its own, for a task whose training episodes never say "solved" (the
+//                    non-Markov double pole); by default the goal is the success point's episode.
 //   report()         values for a champion after training: metrics for summary.json, named tables (the runner writes
 //                    each as <name>.csv) and a headline. A task never writes files itself.
 //
@@ -91,6 +93,10 @@ class EpisodeBatch {
   bool any_active() const;
   // Advances every active lane by one decision.
   virtual void step(const ActionBatch& actions) = 0;
+  // Lanes whose next decision begins a new trial of the episode (XOR's next pattern): a stateful policy forgets what it
+  // carried for them (NEAT flushes its network), as at the start of an episode. Empty, the default: an episode is
+  // one trial.
+  virtual std::span<const std::uint8_t> new_trial() const { return {}; }
   // Reward of the last decision of a lane.
   virtual double last_reward(int lane) const = 0;
   virtual Outcome outcome(int lane) const = 0;
@@ -148,6 +154,10 @@ class Task {
   // Optional capabilities (see the top of this file).
   virtual const Starts* starts() const { return nullptr; }
   virtual std::optional<Point> success_point() const { return std::nullopt; }
+  // Whether the task has a goal, and whether `policy` reaches it: by default the success point's episode is solved.
+  // A task whose goal is a test of its own overrides both; its episodes are diagnostics, never evaluations.
+  virtual bool has_goal() const { return success_point().has_value(); }
+  virtual bool solves(const Policy& policy) const;
   virtual TaskReport report(const Policy& /*champion*/) const { return {}; }
 };
 
@@ -155,7 +165,7 @@ class Task {
 std::vector<Outcome> run_episodes(const Task& task, const Policy& policy, std::span<const Point> points,
                                   int batch_width = 64);
 
-// Whether `policy` solves the task's success point (false for a task without one).
+// Whether `policy` solves the task's success point (false for a task without one): Task::solves by default.
 bool solves_success_point(const Task& task, const Policy& policy);
 
 // The points a task's episodes start from when no point population chooses them: its test set, or the task's own

@@ -9,10 +9,11 @@
 
 namespace neuroevo {
 
-// `choose` gets the current observation (one row) and fills the action of lane 0; it returns false to stop early.
+// `choose` gets the batch of one (its observations and whether a new trial begins) and fills the action of lane 0; it
+// returns false to stop early.
 // `outcome`, when given, receives the episode's outcome so far.
 Table trajectory(const Task& task, const Point& start,
-                 const std::function<bool(const Observations&, ActionBatch&)>& choose, Outcome* outcome = nullptr);
+                 const std::function<bool(const EpisodeBatch&, ActionBatch&)>& choose, Outcome* outcome = nullptr);
 
 // The same for a policy.
 Table policy_trajectory(const Task& task, const Policy& policy, const Point& start);

@@ -24,6 +24,8 @@ class DiscretizedTask final : public Task {
   std::unique_ptr<EpisodeBatch> start(std::span<const Point> points) const override;
   const Starts* starts() const override { return inner_->starts(); }
   std::optional<Point> success_point() const override { return inner_->success_point(); }
+  bool has_goal() const override { return inner_->has_goal(); }
+  bool solves(const Policy& policy) const override;  // the inner task's test, the policy acting through the levels
   // The inner task's report of the champion acting through the levels.
   TaskReport report(const Policy& champion) const override;
 
