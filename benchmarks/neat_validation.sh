@@ -1,27 +1,60 @@
 #!/usr/bin/env bash
-# NEAT validation on its standard benchmarks (a benchmark, not a unit test): RUNS seeds of XOR and POLE_RUNS of
-# Markov double pole balancing, reporting the success rate, mean and median evaluations to solve and the solvers'
-# hidden nodes, beside the NEAT paper's figures. Usage: benchmarks/neat_validation.sh [RUNS] [POLE_RUNS] [OUT_DIR]
+# NEAT validation on its own benchmarks (a benchmark, not a unit test): XOR_RUNS seeds of XOR, POLE_RUNS of Markov
+# double pole balancing and NV_RUNS of non-Markov double pole balancing, each with its configs/neat/ setup, printed as
+# one table beside the NEAT paper's figures (Stanley & Miikkulainen 2002) and, where per-run files of NEAT 1.2.1 are
+# given (docs/data/neat121/{xor,pole_markov}.csv: run,solved,evaluations), a Mann–Whitney U test against them.
+# Usage: benchmarks/neat_validation.sh [XOR_RUNS] [POLE_RUNS] [NV_RUNS] [OUT_DIR]   (defaults 300 60 20; 0 re-reads
+# the earlier results of that task in OUT_DIR)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-runs=${1:-100}
-pole_runs=${2:-20}
-out=${3:-results/neat_validation}
-rm -rf "$out/xor" "$out/double_pole"
-build/bin/neuroevo run configs/neat/xor.yaml --set experiment.runs="$runs" --out "$out/xor" --quiet > /dev/null
-build/bin/neuroevo run configs/neat/double_pole.yaml --set experiment.runs="$pole_runs" --out "$out/double_pole" \
-  --quiet > /dev/null
+xor_runs=${1:-300}
+pole_runs=${2:-60}
+nv_runs=${3:-20}
+out=${4:-results/neat_validation}
+threads=${NEUROEVO_THREADS:-0}
+for task in xor:"$xor_runs" double_pole:"$pole_runs" double_pole_nv:"$nv_runs"; do
+  name=${task%%:*} runs=${task##*:}
+  [[ $runs -gt 0 ]] || continue  # 0 runs: keep (and re-read) what an earlier call left in OUT_DIR
+  rm -rf "${out:?}/$name"
+  build/bin/neuroevo run "configs/neat/$name.yaml" --set experiment.runs="$runs" --out "$out/$name" --quiet \
+    --threads "$threads" > /dev/null
+done
 py=/usr/bin/python3; [[ -x $py ]] || py=python3
-"$py" - "$out/xor/runs.json" "$out/double_pole/runs.json" <<'PY'
-import json, statistics as st, sys
-papers = {"XOR": "100/100 solved, mean 4 755 evaluations, 2.35 hidden nodes",
-          "double pole (Markov)": "mean 3 600 evaluations"}
-for name, path in zip(papers, sys.argv[1:]):
+"$py" - "$out" docs/data/neat121 <<'PY'
+import csv, json, os, statistics as st, sys
+from scipy import stats
+
+out, ref_dir = sys.argv[1:]
+paper = {"xor": "100/100, mean 4 755, 2.35 hidden nodes", "double_pole": "mean 3 600",
+         "double_pole_nv": "mean 33 184, generalization 286/625"}
+labels = {"xor": "XOR", "double_pole": "double pole, Markov", "double_pole_nv": "double pole, non-Markov"}
+reference = {"xor": "xor.csv", "double_pole": "pole_markov.csv"}
+print("| task | runs solved | evaluations to solve: mean / median / worst | hidden nodes | generalization"
+      " (of 625) | NEAT paper | NEAT 1.2.1 (same machine) |")
+print("| --- | ---: | --- | ---: | ---: | --- | --- |")
+notes = []
+for name in ("xor", "double_pole", "double_pole_nv"):
+    path = os.path.join(out, name, "runs.json")
+    if not os.path.exists(path):
+        continue
     runs = json.load(open(path))["runs"]
     solved = [r for r in runs if r["solved"]]
     ev = [r["evaluations_to_solve"] for r in solved]
-    print(f"{name}: {len(solved)}/{len(runs)} runs solved (NEAT paper: {papers[name]})")
-    if ev:
-        print(f"  evaluations to solve: mean {st.mean(ev):.0f}, median {st.median(ev):.0f}, worst {max(ev)}")
-        print(f"  hidden nodes of the solvers: mean {st.mean(r['champion_hidden_nodes'] for r in solved):.2f}")
+    cell = f"{st.mean(ev):.0f} / {st.median(ev):.0f} / {max(ev)}" if ev else "–"
+    hidden = f"{st.mean(r['champion_hidden_nodes'] for r in solved):.2f}" if solved else "–"
+    general = (f"{st.mean(r['generalization'] for r in solved):.1f}"
+               if solved and "generalization" in solved[0] else "")
+    ref = ""
+    ref_path = os.path.join(ref_dir, reference.get(name, ""))
+    if name in reference and os.path.exists(ref_path):
+        rows = list(csv.DictReader(open(ref_path)))
+        theirs = [int(r["evaluations"]) for r in rows if r["solved"] == "1"]
+        ref = f"{len(theirs)}/{len(rows)}, mean {st.mean(theirs):.0f}, median {st.median(theirs):.0f}"
+        if ev and theirs:
+            u = stats.mannwhitneyu(ev, theirs, alternative="two-sided")
+            notes.append(f"{labels[name]}: Mann–Whitney U = {u.statistic:.0f}, p = {u.pvalue:.3g} "
+                         f"(ours n = {len(ev)}, NEAT 1.2.1 n = {len(theirs)}; evaluations of solved runs)")
+    print(f"| {labels[name]} | {len(solved)} / {len(runs)} | {cell} | {hidden} | {general} | {paper[name]} | {ref} |")
+for n in notes:
+    print(n)
 PY

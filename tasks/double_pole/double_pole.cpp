@@ -275,6 +275,7 @@ class DoublePoleNvTask final : public Task, public Starts {
       batch.step(actions);
     }
     std::vector<Outcome> outcomes;
+    outcomes.reserve(static_cast<std::size_t>(batch.lanes()));
     for (int lane = 0; lane < batch.lanes(); ++lane) outcomes.push_back(batch.outcome(lane));
     return outcomes;
   }
