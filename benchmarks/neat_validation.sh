@@ -2,7 +2,8 @@
 # NEAT validation on its own benchmarks (a benchmark, not a unit test): XOR_RUNS seeds of XOR, POLE_RUNS of Markov
 # double pole balancing and NV_RUNS of non-Markov double pole balancing, each with its configs/neat/ setup, printed as
 # one table beside the NEAT paper's figures (Stanley & Miikkulainen 2002) and, where per-run files of NEAT 1.2.1 are
-# given (docs/data/neat121/{xor,pole_markov}.csv: run,solved,evaluations), a Mann–Whitney U test against them.
+# given (docs/data/neat121/{xor,pole_markov,pole_nonmarkov}.csv: run,solved,evaluations[,…,generalization]), a
+# Mann–Whitney U test against them.
 # Usage: benchmarks/neat_validation.sh [XOR_RUNS] [POLE_RUNS] [NV_RUNS] [OUT_DIR]   (defaults 300 60 20; 0 re-reads
 # the earlier results of that task in OUT_DIR)
 set -euo pipefail
@@ -28,7 +29,7 @@ out, ref_dir = sys.argv[1:]
 paper = {"xor": "100/100, mean 4 755, 2.35 hidden nodes", "double_pole": "mean 3 600",
          "double_pole_nv": "mean 33 184, generalization 286/625"}
 labels = {"xor": "XOR", "double_pole": "double pole, Markov", "double_pole_nv": "double pole, non-Markov"}
-reference = {"xor": "xor.csv", "double_pole": "pole_markov.csv"}
+reference = {"xor": "xor.csv", "double_pole": "pole_markov.csv", "double_pole_nv": "pole_nonmarkov.csv"}
 print("| task | runs solved | evaluations to solve: mean / median / worst | hidden nodes | generalization"
       " (of 625) | NEAT paper | NEAT 1.2.1 (same machine) |")
 print("| --- | ---: | --- | ---: | ---: | --- | --- |")
@@ -48,12 +49,20 @@ for name in ("xor", "double_pole", "double_pole_nv"):
     ref_path = os.path.join(ref_dir, reference.get(name, ""))
     if name in reference and os.path.exists(ref_path):
         rows = list(csv.DictReader(open(ref_path)))
-        theirs = [int(r["evaluations"]) for r in rows if r["solved"] == "1"]
+        won = [r for r in rows if r["solved"] == "1"]
+        theirs = [int(r["evaluations"]) for r in won]
         ref = f"{len(theirs)}/{len(rows)}, mean {st.mean(theirs):.0f}, median {st.median(theirs):.0f}"
         if ev and theirs:
             u = stats.mannwhitneyu(ev, theirs, alternative="two-sided")
             notes.append(f"{labels[name]}: Mann–Whitney U = {u.statistic:.0f}, p = {u.pvalue:.3g} "
                          f"(ours n = {len(ev)}, NEAT 1.2.1 n = {len(theirs)}; evaluations of solved runs)")
+        if general and won and "generalization" in won[0]:
+            g_theirs = [int(r["generalization"]) for r in won]
+            ref += f", generalization {st.mean(g_theirs):.1f}"
+            g_ours = [r["generalization"] for r in solved]
+            u = stats.mannwhitneyu(g_ours, g_theirs, alternative="two-sided")
+            notes.append(f"{labels[name]}: generalization Mann–Whitney U = {u.statistic:.0f}, p = {u.pvalue:.3g} "
+                         f"(ours mean {st.mean(g_ours):.1f}, NEAT 1.2.1 mean {st.mean(g_theirs):.1f})")
     print(f"| {labels[name]} | {len(solved)} / {len(runs)} | {cell} | {hidden} | {general} | {paper[name]} | {ref} |")
 for n in notes:
     print(n)
