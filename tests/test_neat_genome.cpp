@@ -15,8 +15,8 @@ using namespace neuroevo::neat;
 
 namespace {
 
-Genome make(std::vector<NodeGene> nodes, std::vector<ConnectionGene> genes) {
-  return Genome::from_genes(std::move(nodes), std::move(genes));
+Genome make(std::vector<NodeGene> nodes, const std::vector<ConnectionGene>& genes) {
+  return Genome::from_genes(std::move(nodes), genes);
 }
 
 // in 1, in 2, bias 3, out 4, hidden 5
