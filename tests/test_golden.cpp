@@ -2,10 +2,11 @@
 // gives the summary.json, champion.json and generations.csv (wall times aside) that the first edition gave. The
 // stored outputs in tests/data/golden/ were written by the first edition's binary (commit 8eee938) on this machine
 // kind, except the four NEAT ones (neat/xor, neat/double_pole, quick/acrobot_*_neat), rewritten on purpose when
-// issue 12 fixed NEAT against 1.2.1 (new node ids, the crossover enable rule, the NEAT-paper task setup; docs/neat.md); champion.json is stored compact and compared as JSON values (every number read back exactly). summary.json
-// may hold the fields added since, listed in kAddedFields (measurements of the result, never a change of it). In the
-// sanitizer build (a quick run takes minutes there) each run stops after its first generations, which must equal the
-// first rows of the stored generations.csv.
+// issue 12 fixed NEAT against 1.2.1 (new node ids, the crossover enable rule, the NEAT-paper task setup; docs/neat.md);
+// champion.json is stored compact and compared as JSON values (every number read back exactly). summary.json may hold
+// the fields added since, listed in kAddedFields (measurements of the result, never a change of it). In the sanitizer
+// build (a quick run takes minutes there) each run stops after its first generations, which must equal the first rows
+// of the stored generations.csv.
 #include <gtest/gtest.h>
 
 #include <sstream>
