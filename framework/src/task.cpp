@@ -86,14 +86,22 @@ std::vector<Outcome> run_episodes(const Task& task, const Policy& policy, std::s
   for (std::size_t first = 0; first < points.size(); first += width) {
     const auto chunk = points.subspan(first, std::min(width, points.size() - first));
     auto batch = task.start(chunk);
-    auto controller = policy.controller(batch->lanes());
-    ActionBatch actions(space, batch->lanes());
-    while (batch->any_active()) {
-      decide(*controller, *batch, actions);
-      batch->step(actions);
-    }
-    for (int lane = 0; lane < batch->lanes(); ++lane) outcomes.push_back(batch->outcome(lane));
+    const auto got = play_batch(policy, *batch, space);
+    outcomes.insert(outcomes.end(), got.begin(), got.end());
   }
+  return outcomes;
+}
+
+std::vector<Outcome> play_batch(const Policy& policy, EpisodeBatch& batch, const ActionSpace& space) {
+  auto controller = policy.controller(batch.lanes());
+  ActionBatch actions(space, batch.lanes());
+  while (batch.any_active()) {
+    decide(*controller, batch, actions);
+    batch.step(actions);
+  }
+  std::vector<Outcome> outcomes;
+  outcomes.reserve(static_cast<std::size_t>(batch.lanes()));
+  for (int lane = 0; lane < batch.lanes(); ++lane) outcomes.push_back(batch.outcome(lane));
   return outcomes;
 }
 

@@ -258,26 +258,13 @@ class DoublePoleNvTask final : public Task, public Starts {
   bool long_test(const Policy& policy) const {
     const std::array<Point, 1> start{standard()};
     PoleBatch batch(Physics{}, false, Scoring::Steps, s_.long_steps, start);
-    return play(policy, batch).front().solved;
+    return play_batch(policy, batch, action_space()).front().solved;
   }
   int generalization(const Policy& policy) const {
     const auto points = test_points();
     int solved = 0;
     for (const Outcome& o : run_episodes(*this, policy, points)) solved += o.solved ? 1 : 0;
     return solved;
-  }
-  // One batch to its end.
-  static std::vector<Outcome> play(const Policy& policy, EpisodeBatch& batch) {
-    auto controller = policy.controller(batch.lanes());
-    ActionBatch actions(ActionSpace::box({0.0}, {1.0}), batch.lanes());
-    while (batch.any_active()) {
-      decide(*controller, batch, actions);
-      batch.step(actions);
-    }
-    std::vector<Outcome> outcomes;
-    outcomes.reserve(static_cast<std::size_t>(batch.lanes()));
-    for (int lane = 0; lane < batch.lanes(); ++lane) outcomes.push_back(batch.outcome(lane));
-    return outcomes;
   }
   NvSettings s_;
 };

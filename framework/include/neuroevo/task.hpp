@@ -161,6 +161,9 @@ class Task {
   virtual TaskReport report(const Policy& /*champion*/) const { return {}; }
 };
 
+// Plays an open batch to its end with a fresh controller of `policy` acting in `space`; the outcomes of its lanes.
+std::vector<Outcome> play_batch(const Policy& policy, EpisodeBatch& batch, const ActionSpace& space);
+
 // Runs `policy` on each point (a lockstep batch, chunked to `batch_width` lanes) and returns the outcomes in order.
 std::vector<Outcome> run_episodes(const Task& task, const Policy& policy, std::span<const Point> points,
                                   int batch_width = 64);
