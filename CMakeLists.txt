@@ -14,6 +14,10 @@ option(NEUROEVO_WERROR "Treat compiler warnings as errors" ON)
 option(NEUROEVO_BUILD_TESTS "Build the test suite" ON)
 option(NEUROEVO_BUILD_BENCHMARKS "Build the benchmarks" ON)
 option(NEUROEVO_BUILD_FUZZERS "Build the libFuzzer targets (clang; preset fuzz)" OFF)
+# MPI (docs/cluster.md): AUTO uses it when CMake finds it, ON requires it, OFF never uses it. Without MPI everything
+# builds and runs as one process.
+set(NEUROEVO_MPI "AUTO" CACHE STRING "Build with MPI: AUTO, ON or OFF")
+set_property(CACHE NEUROEVO_MPI PROPERTY STRINGS AUTO ON OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
@@ -29,6 +33,20 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)  # diagnostics on stderr
+if(NEUROEVO_MPI STREQUAL "ON")
+  find_package(MPI REQUIRED COMPONENTS CXX)
+elseif(NEUROEVO_MPI STREQUAL "AUTO")
+  find_package(MPI QUIET COMPONENTS CXX)
+elseif(NOT NEUROEVO_MPI STREQUAL "OFF")
+  message(FATAL_ERROR "NEUROEVO_MPI must be AUTO, ON or OFF (got '${NEUROEVO_MPI}')")
+endif()
+set(NEUROEVO_HAVE_MPI ${MPI_CXX_FOUND})
+if(NEUROEVO_HAVE_MPI)
+  message(STATUS "neuroevo: MPI ${MPI_CXX_VERSION} found: mpirun runs studies and runs over ranks")
+else()
+  set(NEUROEVO_HAVE_MPI OFF)
+  message(STATUS "neuroevo: built without MPI (one process)")
+endif()
 
 # Warnings for our own code. Floating-point contraction is off everywhere so that a scalar and a vectorised path
 # (and any two compilers' schedules) give bit-identical results (SPEC §8).

@@ -1,5 +1,8 @@
 // neuroevo: the command line (SPEC §2). Exit codes: 0 success, 1 run-time failure, 2 bad usage or bad input,
-// 130 interrupted by Ctrl-C (after a checkpoint was written; continue with --resume).
+// 130 interrupted by Ctrl-C or SIGTERM (after a checkpoint was written; continue with --resume).
+//
+// Started by mpirun / srun (a build with MPI), every rank parses the same command line: rank 0 does what one process
+// would, the other ranks serve it (episode work for `run`, whole runs for `study`; docs/cluster.md).
 //
 // The app owns what the library leaves to it: the registry (built-ins plus plug-ins), the Ctrl-C flag, and
 // everything a user reads on stdout and stderr.
@@ -10,6 +13,7 @@
 #include <ctime>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -20,6 +24,8 @@
 #include "commands.hpp"
 #include "neuroevo/builtins.hpp"
 #include "neuroevo/errors.hpp"
+#include "neuroevo/host/cluster.hpp"
+#include "neuroevo/host/io.hpp"
 #include "neuroevo/host/runner.hpp"
 #include "progress.hpp"
 #include "study.hpp"
@@ -36,7 +42,7 @@ std::int64_t monotonic_ns() {
   return static_cast<std::int64_t>(now.tv_sec) * 1'000'000'000 + now.tv_nsec;
 }
 
-// The first SIGINT asks for a stop after the generation under way (checkpoint, exit 130). A second one stops at
+// The first SIGINT or SIGTERM (what a cluster's scheduler sends before it kills a job) asks for a stop after the generation under way (checkpoint, exit 130). A second one stops at
 // once, but only when it comes at least a second later: `timeout -s INT` and `kill -INT -PGID` deliver the same
 // interrupt twice within microseconds (to the process and to its group), and that is one request, not two.
 void on_interrupt(int signal) {
@@ -73,7 +79,7 @@ class ConsoleObserver final : public neuroevo::RunObserver {
     if (!headline.empty()) fmt::print("{}\n", headline);
     std::vector<std::string> files;
     for (const auto& e : std::filesystem::directory_iterator(dir))
-      if (e.is_regular_file()) files.push_back(e.path().filename().string());
+      if (e.is_regular_file() && e.path().filename() != neuroevo::kFolderLockName) files.push_back(e.path().filename().string());
     std::sort(files.begin(), files.end());
     fmt::print("results in {}/: {}\n", dir.string(), fmt::join(files, ", "));
     std::fflush(stdout);
@@ -88,7 +94,12 @@ class ConsoleObserver final : public neuroevo::RunObserver {
   std::unique_ptr<neuroevo::Progress> progress_;
 };
 
-int run_cli(int argc, char** argv, neuroevo::Registry& registry) {
+void stop_on_signals() {
+  std::signal(SIGINT, on_interrupt);
+  std::signal(SIGTERM, on_interrupt);
+}
+
+int run_cli(int argc, char** argv, neuroevo::Registry& registry, neuroevo::Cluster* cluster) {
   CLI::App app{"neuroevo: neuroevolution and symbiotic bid-based GP on reinforcement-learning tasks"};
   app.require_subcommand(1);
   std::vector<std::string> plugins;
@@ -174,9 +185,11 @@ int run_cli(int argc, char** argv, neuroevo::Registry& registry) {
     return 2;
   }
 
+  const bool worker = cluster != nullptr && cluster->rank() > 0;
   auto logger = spdlog::stderr_color_mt("neuroevo");
-  logger->set_pattern("neuroevo: %l: %v");
-  logger->set_level(spdlog::level::from_str(quiet && log_level == "info" ? std::string("warn") : log_level));
+  logger->set_pattern(worker ? fmt::format("neuroevo: rank {}: %l: %v", cluster->rank()) : "neuroevo: %l: %v");
+  logger->set_level(spdlog::level::from_str((quiet || worker) && log_level == "info" ? std::string("warn")
+                                                                                      : log_level));
   spdlog::set_default_logger(logger);
 
   neuroevo::register_builtins(registry);
@@ -184,6 +197,14 @@ int run_cli(int argc, char** argv, neuroevo::Registry& registry) {
   for (const auto& p : plugins) registry.load_plugin(p);
 
   using namespace neuroevo::cli;
+  if (worker) {
+    // Rank 0 decides when to stop (it finishes the generation and checkpoints), then tells the others.
+    std::signal(SIGINT, SIG_IGN);
+    std::signal(SIGTERM, SIG_IGN);
+    if (app.got_subcommand("run")) return neuroevo::serve_runs(*cluster, registry);
+    if (app.got_subcommand("study") && study_analyze_opt->count() == 0) return serve_study(*cluster);
+    return 0;  // the other commands are rank 0's alone
+  }
   if (app.got_subcommand("list")) return list_command(registry, std::cout);
   if (app.got_subcommand("describe")) return describe_command(registry, describe_name, std::cout);
   if (app.got_subcommand("simulate"))
@@ -199,8 +220,8 @@ int run_cli(int argc, char** argv, neuroevo::Registry& registry) {
     if (study_runs_opt->count() > 0) study_options.runs = study_runs;
     if (study_analyze_opt->count() > 0) study_options.analyze = study_analyze;
     study_options.plugins.assign(plugins.begin(), plugins.end());
-    std::signal(SIGINT, on_interrupt);
-    return study_command(registry, study_options, g_stop);
+    stop_on_signals();
+    return study_command(registry, study_options, g_stop, cluster);
   }
 
   run_options.config = config;
@@ -209,10 +230,14 @@ int run_cli(int argc, char** argv, neuroevo::Registry& registry) {
   if (out_opt->count() > 0) run_options.out = out;
   if (resume_opt->count() > 0) run_options.resume = resume;
   if (stop_opt->count() > 0) run_options.stop_after = stop_after;
-  std::signal(SIGINT, on_interrupt);  // from here a Ctrl-C ends the run after a generation, with a checkpoint
+  stop_on_signals();  // from here a Ctrl-C or SIGTERM ends the run after a generation, with a checkpoint
+  // Over MPI: built before anything can fail, so that the other ranks are told to stop whatever happens here.
+  std::optional<neuroevo::ClusterEpisodes> episodes;
+  if (cluster != nullptr) episodes.emplace(*cluster);
   const neuroevo::ExperimentPlan plan = neuroevo::plan_experiment(run_options, registry);
   ConsoleObserver observer(!quiet);
-  const auto outcome = neuroevo::run_experiment(plan, registry, observer, g_stop);
+  const auto outcome =
+      neuroevo::run_experiment(plan, registry, observer, g_stop, episodes ? &*episodes : nullptr);
   if (outcome.interrupted) {
     fmt::print(stderr, "stopped after a checkpoint; continue with: neuroevo run --resume {}\n",
                outcome.out_dir.string());
@@ -224,15 +249,32 @@ int run_cli(int argc, char** argv, neuroevo::Registry& registry) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A write past a file-size limit fails with EFBIG and is reported, instead of killing the process.
+  std::signal(SIGXFSZ, SIG_IGN);
+  std::unique_ptr<neuroevo::Cluster> cluster;
+  try {
+    cluster = neuroevo::join_cluster(argc, argv);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "neuroevo: failed: MPI: {}\n", e.what());
+    return 1;
+  }
+  // A rank other than 0 that fails ends the whole job: rank 0 would otherwise wait for it forever.
+  const auto fail = [&](const char* kind, const char* what, int code) {
+    if (cluster != nullptr && cluster->rank() > 0) {
+      fmt::print(stderr, "neuroevo: rank {}: {}: {}\n", cluster->rank(), kind, what);
+      std::fflush(stderr);
+      cluster->abort(code);
+    }
+    fmt::print(stderr, "neuroevo: {}: {}\n", kind, what);
+    return code;
+  };
   // Outside the try block: an exception thrown by a plug-in's code is reported while its library is still loaded.
   neuroevo::Registry registry;
   try {
-    return run_cli(argc, argv, registry);
+    return run_cli(argc, argv, registry, cluster.get());
   } catch (const neuroevo::UsageError& e) {
-    fmt::print(stderr, "neuroevo: error: {}\n", e.what());
-    return 2;
+    return fail("error", e.what(), 2);
   } catch (const std::exception& e) {
-    fmt::print(stderr, "neuroevo: failed: {}\n", e.what());
-    return 1;
+    return fail("failed", e.what(), 1);
   }
 }

@@ -14,13 +14,14 @@
 #include <csignal>
 #include <cstdlib>
 #include <cstring>
-#include <map>
+#include <optional>
 #include <thread>
 
 #include <fmt/format.h>
 #include <spdlog/spdlog.h>
 
 #include "neuroevo/errors.hpp"
+#include "neuroevo/host/cluster.hpp"
 #include "neuroevo/host/io.hpp"
 #include "neuroevo/host/study.hpp"
 
@@ -95,14 +96,62 @@ int analyze(const std::filesystem::path& dir) {
   return 0;
 }
 
-struct Running {
-  const StudyRun* run;
+// Where a run goes: this process's own child (rank 0 of a cluster, or the only process), or a cluster rank.
+struct Slot {
+  int rank = 0;  // 0: a child of this process
+  const StudyRun* run = nullptr;
+  pid_t pid = -1;
   Clock::time_point started;
 };
 
+std::string log_name(const StudySpec& spec, const StudyRun& run) {
+  return fmt::format("{}-run-{:03}.log", spec.arms[run.arm].name, run.index);
+}
+
+// Waits for the child without hanging: the exit code once it ended, nothing while it runs.
+std::optional<int> child_exit(pid_t pid) {
+  int status = 0;
+  const pid_t got = waitpid(pid, &status, WNOHANG);
+  if (got == pid) return exit_code(status);
+  if (got < 0 && errno != EINTR) return 1;
+  return std::nullopt;
+}
+
 }  // namespace
 
-int study_command(const Registry& registry, const StudyOptions& options, const std::atomic<bool>& stop) {
+int serve_study(Cluster& cluster) {
+  const auto self = self_executable();
+  for (;;) {
+    const ClusterMessage m = cluster.receive(0);
+    if (m.tag == kTagEnd) return 0;
+    if (m.tag != kTagStudyRun) throw std::runtime_error(fmt::format("study: unexpected message {} from rank 0", m.tag));
+    const auto job = nlohmann::json::parse(m.bytes);
+    auto args = job.at("args").get<std::vector<std::string>>();
+    args.insert(args.end(), {"--threads", std::to_string(cluster.threads(0))});
+    const auto started = Clock::now();
+    const pid_t pid = spawn(self, args, job.at("log").get<std::string>());
+    std::optional<int> code;
+    while (!(code = child_exit(pid))) {
+      if (const auto stop = cluster.poll()) {
+        if (stop->tag == kTagStudyStop) kill(pid, SIGINT);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    const double seconds = std::chrono::duration<double>(Clock::now() - started).count();
+    cluster.send(0, kTagStudyDone, nlohmann::json{{"code", *code}, {"seconds", seconds}}.dump());
+  }
+}
+
+int study_command(const Registry& registry, const StudyOptions& options, const std::atomic<bool>& stop,
+                  Cluster* cluster) {
+  // Every other rank waits for runs until this object tells it the study is over, whatever happens here.
+  struct EndCluster {
+    Cluster* cluster;
+    ~EndCluster() {
+      if (cluster == nullptr) return;
+      for (int r = 1; r < cluster->size(); ++r) cluster->send(r, kTagEnd, {});
+    }
+  } const end_cluster{cluster};
   if (options.analyze) {
     if (!std::filesystem::exists(*options.analyze / "runs.csv") ||
         !std::filesystem::exists(*options.analyze / "study.json"))
@@ -115,64 +164,62 @@ int study_command(const Registry& registry, const StudyOptions& options, const s
   std::vector<const StudyRun*> todo;
   for (const auto& r : plan.runs)
     if (r.state != StudyRun::State::Done) todo.push_back(&r);
-  const int jobs = std::max(1, std::min<int>(options.jobs.value_or(spec.jobs > 0 ? spec.jobs : cores),
-                                             std::max<int>(1, static_cast<int>(todo.size()))));
-  const int threads = std::max(1, cores / jobs);
+  // One process: --jobs children at once, the cores shared among them. A cluster: one run per rank, each rank using
+  // its share of its node's cores (--jobs does not apply).
+  const int ranks = cluster != nullptr ? cluster->size() : 1;
+  const int jobs =
+      cluster != nullptr
+          ? ranks
+          : std::max(1, std::min<int>(options.jobs.value_or(spec.jobs > 0 ? spec.jobs : cores),
+                                      std::max<int>(1, static_cast<int>(todo.size()))));
+  const int threads = cluster != nullptr ? cluster->threads(0) : std::max(1, cores / jobs);
 
+  if (const auto holder = FolderLock::holder(plan.out))
+    throw UsageError(fmt::format("{} is in use: {} is writing it; wait for it to end, or choose another folder",
+                                 plan.out.string(), *holder));
   std::filesystem::create_directories(plan.out / "logs");
+  const FolderLock lock(plan.out, "neuroevo study");
   write_file_atomic(plan.out / "study.yaml", spec.text);
   write_json_atomic(plan.out / "study.json", spec.to_json());
   const auto total = plan.runs.size();
   const auto done_before = total - todo.size();
-  fmt::print(stderr, "study {}: {} arms × {} runs = {} runs{}; {} at once × {} thread{} → {}\n", spec.name,
+  fmt::print(stderr, "study {}: {} arms × {} runs = {} runs{}; {} × {} thread{} → {}\n", spec.name,
              spec.arms.size(), spec.runs, total,
-             done_before > 0 ? fmt::format(" ({} already done)", done_before) : std::string(), jobs, threads,
+             done_before > 0 ? fmt::format(" ({} already done)", done_before) : std::string(),
+             cluster != nullptr ? fmt::format("{} MPI ranks", ranks) : fmt::format("{} at once", jobs), threads,
              threads == 1 ? "" : "s", plan.out.string());
 
   const auto self = self_executable();
   const auto study_started = Clock::now();
-  std::map<pid_t, Running> running;
+  std::vector<Slot> slots;
+  if (cluster != nullptr) {
+    for (int r = 0; r < ranks; ++r) slots.push_back(Slot{r, nullptr, -1, {}});
+  } else {
+    slots.resize(static_cast<std::size_t>(jobs));
+  }
+  const auto busy = [&] {
+    return std::count_if(slots.begin(), slots.end(), [](const Slot& s) { return s.run != nullptr; });
+  };
   std::size_t next = 0, finished = 0, failed = 0;
   double busy_seconds = 0.0;  // wall time of the runs finished here
   bool interrupted = false, forwarded = false;
-  while ((!interrupted && next < todo.size()) || !running.empty()) {
-    if (stop.load() && !forwarded) {
-      interrupted = forwarded = true;
-      for (const auto& [pid, r] : running) kill(pid, SIGINT);
-    }
-    while (!interrupted && next < todo.size() && static_cast<int>(running.size()) < jobs) {
-      const StudyRun* run = todo[next++];
-      std::vector<std::string> args;
-      for (const auto& p : options.plugins) args.insert(args.end(), {"--plugin", p.string()});
-      args.insert(args.end(), run->command.begin(), run->command.end());
-      args.insert(args.end(), {"--threads", std::to_string(threads)});
-      std::filesystem::create_directories(run->dir.parent_path());
-      const auto log = plan.out / "logs" / fmt::format("{}-run-{:03}.log", spec.arms[run->arm].name, run->index);
-      running.emplace(spawn(self, args, log), Running{run, Clock::now()});
-    }
-    int status = 0;
-    const pid_t pid = waitpid(-1, &status, WNOHANG);
-    if (pid <= 0) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-      continue;
-    }
-    const auto it = running.find(pid);
-    if (it == running.end()) continue;
-    const Running r = it->second;
-    running.erase(it);
-    const int code = exit_code(status);
-    const double seconds = std::chrono::duration<double>(Clock::now() - r.started).count();
-    const auto name = fmt::format("{}/run-{:03}", spec.arms[r.run->arm].name, r.run->index);
+
+  // A run ended with `code` after `seconds`.
+  auto ended = [&](Slot& slot, int code, double seconds) {
+    const StudyRun* run = slot.run;
+    slot.run = nullptr;
+    slot.pid = -1;
+    const auto name = fmt::format("{}/run-{:03}", spec.arms[run->arm].name, run->index);
     if (code == 130) {
       interrupted = true;
-      continue;
+      return;
     }
     if (code != 0) {
       ++failed;
-      fmt::print(
-          stderr, "study {}: {} (seed {}) failed with exit code {}: see {}\n", spec.name, name, r.run->seed, code,
-          (plan.out / "logs" / fmt::format("{}-run-{:03}.log", spec.arms[r.run->arm].name, r.run->index)).string());
-      continue;
+      fmt::print(stderr, "study {}: {} (seed {}) failed with exit code {}{}: see {}\n", spec.name, name, run->seed,
+                 code, slot.rank > 0 ? fmt::format(" on rank {}", slot.rank) : std::string(),
+                 (plan.out / "logs" / log_name(spec, *run)).string());
+      return;
     }
     ++finished;
     busy_seconds += seconds;
@@ -180,8 +227,59 @@ int study_command(const Registry& registry, const StudyOptions& options, const s
     const auto remaining = todo.size() - finished - failed;
     const double eta = busy_seconds / static_cast<double>(finished) * static_cast<double>(remaining) / jobs;
     fmt::print(stderr, "study {}: {}/{} runs done · {} in {} · {} running{}\n", spec.name, done_before + finished,
-               total, name, duration(seconds), running.size(),
+               total, name, duration(seconds), busy(),
                remaining > 0 ? fmt::format(" · ETA {}", duration(eta)) : std::string());
+  };
+
+  while ((!interrupted && next < todo.size()) || busy() > 0) {
+    if (stop.load() && !forwarded) {
+      interrupted = forwarded = true;
+      for (const Slot& slot : slots) {
+        if (slot.run == nullptr) continue;
+        if (slot.rank == 0)
+          kill(slot.pid, SIGINT);
+        else
+          cluster->send(slot.rank, kTagStudyStop, {});
+      }
+    }
+    for (Slot& slot : slots) {
+      if (interrupted || next >= todo.size()) break;
+      if (slot.run != nullptr) continue;
+      const StudyRun* run = todo[next++];
+      std::vector<std::string> args;
+      for (const auto& p : options.plugins) args.insert(args.end(), {"--plugin", p.string()});
+      args.insert(args.end(), run->command.begin(), run->command.end());
+      std::filesystem::create_directories(run->dir.parent_path());
+      const auto log = plan.out / "logs" / log_name(spec, *run);
+      slot.run = run;
+      slot.started = Clock::now();
+      if (slot.rank == 0) {
+        args.insert(args.end(), {"--threads", std::to_string(threads)});
+        slot.pid = spawn(self, args, log);
+      } else {
+        cluster->send(slot.rank, kTagStudyRun, nlohmann::json{{"args", args}, {"log", log.string()}}.dump());
+      }
+    }
+    bool progressed = false;
+    for (Slot& slot : slots) {
+      if (slot.run == nullptr || slot.rank != 0) continue;
+      if (const auto code = child_exit(slot.pid)) {
+        ended(slot, *code, std::chrono::duration<double>(Clock::now() - slot.started).count());
+        progressed = true;
+      }
+    }
+    if (cluster != nullptr) {
+      while (const auto m = cluster->poll()) {
+        if (m->tag != kTagStudyDone || m->source <= 0 || m->source >= ranks ||
+            slots[static_cast<std::size_t>(m->source)].run == nullptr)
+          throw std::runtime_error(fmt::format("study: unexpected message {} from rank {}", m->tag, m->source));
+        const auto report = nlohmann::json::parse(m->bytes);
+        ended(slots[static_cast<std::size_t>(m->source)], report.at("code").get<int>(),
+              report.at("seconds").get<double>());
+        progressed = true;
+      }
+    }
+    if (!progressed) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   const int rows = write_runs_csv(plan);
   const std::string took = duration(std::chrono::duration<double>(Clock::now() - study_started).count());

@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "neuroevo/host/cluster.hpp"
 #include "neuroevo/registry.hpp"
 
 namespace neuroevo::cli {
@@ -19,7 +20,12 @@ struct StudyOptions {
 };
 
 // Runs (or continues) a study and its analysis. Returns the exit code: 0, 1 (a run or the analysis failed),
-// 2 (bad input, also thrown as UsageError) or 130 (stopped by Ctrl-C: every run under way checkpointed).
-int study_command(const Registry& registry, const StudyOptions& options, const std::atomic<bool>& stop);
+// 2 (bad input, also thrown as UsageError) or 130 (stopped by Ctrl-C or SIGTERM: every run under way checkpointed).
+// With `cluster` (rank 0 of an MPI job) the runs are handed out to the ranks as they become free, rank 0 included.
+int study_command(const Registry& registry, const StudyOptions& options, const std::atomic<bool>& stop,
+                  Cluster* cluster = nullptr);
+
+// Ranks > 0 of an MPI study: run what rank 0 hands out, one run at a time, until it says the study is over.
+int serve_study(Cluster& cluster);
 
 }  // namespace neuroevo::cli

@@ -28,6 +28,7 @@ target_compile_options(neuroevo_framework PUBLIC -ffp-contract=off)
 # the tests and the benchmarks; not part of the SDK (its headers are not installed).
 add_library(neuroevo_host STATIC
   host/src/action_file.cpp
+  host/src/cluster.cpp
   host/src/config.cpp
   host/src/discretize.cpp
   host/src/io.cpp
@@ -38,6 +39,13 @@ add_library(neuroevo::host ALIAS neuroevo_host)
 target_include_directories(neuroevo_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/host/include)
 target_link_libraries(neuroevo_host PUBLIC neuroevo::framework PRIVATE neuroevo_warnings yaml-cpp fmt::fmt
                                                                        spdlog::spdlog)
+# The Cluster's transport: MPI when the build has it, else the one-process stand-in.
+if(NEUROEVO_HAVE_MPI)
+  target_sources(neuroevo_host PRIVATE host/src/mpi_cluster.cpp)
+  target_link_libraries(neuroevo_host PRIVATE MPI::MPI_CXX)
+else()
+  target_sources(neuroevo_host PRIVATE host/src/no_cluster.cpp)
+endif()
 
 # The SDK as an installed CMake package: find_package(neuroevo) gives neuroevo::framework (plugins/README.md).
 include(CMakePackageConfigHelpers)

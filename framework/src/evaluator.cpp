@@ -64,32 +64,23 @@ OutcomeTable Evaluator::evaluate(std::span<const Candidate> candidates, std::spa
       }
       job.outcomes.resize(job.points.size());
     });
+  });
 
-    // Episodes in pieces of at most batch_width_ lanes, so that two threads share the work of one policy too. The
-    // widest pieces go first and each piece is a task of its own, so that the threads finish close together.
-    std::vector<std::pair<std::size_t, std::size_t>> pieces;  // (candidate, first point)
-    for (std::size_t c = 0; c < jobs.size(); ++c)
-      for (std::size_t first = 0; first < jobs[c].points.size(); first += static_cast<std::size_t>(batch_width_))
-        pieces.emplace_back(c, first);
-    const auto width = static_cast<std::size_t>(batch_width_);
-    auto lanes = [&](const std::pair<std::size_t, std::size_t>& piece) {
-      return std::min(width, jobs[piece.first].points.size() - piece.second);
-    };
-    std::stable_sort(pieces.begin(), pieces.end(), [&](const auto& x, const auto& y) { return lanes(x) > lanes(y); });
-    tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, pieces.size(), 1),
-        [&](const tbb::blocked_range<std::size_t>& range) {
-          for (std::size_t p = range.begin(); p != range.end(); ++p) {
-            const auto [c, first] = pieces[p];
-            auto& job = jobs[c];
-            const auto outcomes =
-                run_episodes(task_, *candidates[c].policy,
-                             std::span<const Point>(job.points).subspan(first, lanes(pieces[p])), batch_width_);
-            std::copy(outcomes.begin(), outcomes.end(), job.outcomes.begin() + static_cast<std::ptrdiff_t>(first));
-          }
-        },
-        tbb::simple_partitioner());
+  // Episodes in pieces of at most batch_width_ lanes, so that two threads (or processes) share the work of one
+  // policy too.
+  std::vector<EpisodeWork> work;
+  const auto width = static_cast<std::size_t>(batch_width_);
+  for (std::size_t c = 0; c < jobs.size(); ++c) {
+    const std::span<const Point> all(jobs[c].points);
+    const std::span<Outcome> out(jobs[c].outcomes);
+    for (std::size_t first = 0; first < all.size(); first += width) {
+      const std::size_t lanes = std::min(width, all.size() - first);
+      work.push_back({candidates[c].policy, all.subspan(first, lanes), out.subspan(first, lanes)});
+    }
+  }
+  dispatch(work);
 
+  arena_->arena.execute([&] {
     tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t c) {
       Job& job = jobs[c];
       for (std::size_t i = 0; i < job.points.size(); ++i) job.cache->by_value.emplace(job.points[i], job.outcomes[i]);
@@ -119,17 +110,45 @@ OutcomeTable Evaluator::evaluate(std::span<const Candidate> candidates, std::spa
 std::vector<Outcome> Evaluator::judge(std::span<const Policy* const> policies, std::span<const Point> points) const {
   std::vector<Outcome> outcomes(policies.size() * points.size());
   const auto width = static_cast<std::size_t>(batch_width_);
-  const std::size_t chunks = (points.size() + width - 1) / width;
-  arena_->arena.execute([&] {
-    tbb::parallel_for(std::size_t{0}, policies.size() * chunks, [&](std::size_t piece) {
-      const std::size_t i = piece / chunks;
-      const std::size_t first = (piece % chunks) * width;
-      const auto part = points.subspan(first, std::min(width, points.size() - first));
-      const auto got = run_episodes(task_, *policies[i], part, batch_width_);
-      std::copy(got.begin(), got.end(), outcomes.begin() + static_cast<std::ptrdiff_t>(i * points.size() + first));
-    });
-  });
+  std::vector<EpisodeWork> work;
+  const std::span<Outcome> out(outcomes);
+  for (std::size_t i = 0; i < policies.size(); ++i)
+    for (std::size_t first = 0; first < points.size(); first += width) {
+      const std::size_t lanes = std::min(width, points.size() - first);
+      work.push_back({policies[i], points.subspan(first, lanes), out.subspan(i * points.size() + first, lanes)});
+    }
+  dispatch(work);
   return outcomes;
+}
+
+void Evaluator::dispatch(std::span<const EpisodeWork> work) const {
+  if (work.empty()) return;
+  if (backend_ != nullptr)
+    backend_->run(work, *this);
+  else
+    simulate(work);
+}
+
+void Evaluator::simulate(std::span<const EpisodeWork> work) const {
+  // The widest pieces go first and each piece is a task of its own, so that the threads finish close together.
+  std::vector<std::size_t> order(work.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t x, std::size_t y) { return work[x].points.size() > work[y].points.size(); });
+  arena_->arena.execute([&] {
+    tbb::parallel_for(
+        tbb::blocked_range<std::size_t>(0, order.size(), 1),
+        [&](const tbb::blocked_range<std::size_t>& range) {
+          for (std::size_t p = range.begin(); p != range.end(); ++p) {
+            const EpisodeWork& piece = work[order[p]];
+            if (piece.points.size() != piece.outcomes.size())
+              throw std::invalid_argument("Evaluator::simulate: a piece's outcomes differ in size from its points");
+            const auto got = run_episodes(task_, *piece.policy, piece.points, batch_width_);
+            std::copy(got.begin(), got.end(), piece.outcomes.begin());
+          }
+        },
+        tbb::simple_partitioner());
+  });
 }
 
 void Evaluator::record_solution() {

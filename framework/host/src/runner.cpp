@@ -29,11 +29,6 @@ std::filesystem::path output_folder(const ResolvedExperiment& r) {
   return out.empty() ? std::filesystem::path("results") / r.experiment.get_string("name") : std::filesystem::path(out);
 }
 
-bool folder_has_files(const std::filesystem::path& dir) {
-  std::error_code ec;
-  return std::filesystem::exists(dir, ec) && !std::filesystem::is_empty(dir, ec);
-}
-
 // The experiment of one run: its own seed and runs = 1, so each run folder can be resumed alone.
 ResolvedExperiment single_run(ResolvedExperiment r, std::uint64_t seed) {
   r.experiment.set("seed", static_cast<std::int64_t>(seed));
@@ -105,7 +100,8 @@ namespace {
 
 class SingleRun {
  public:
-  SingleRun(const RunPlan& plan, const Registry& registry, RunObserver& observer, const std::atomic<bool>& stop)
+  SingleRun(const RunPlan& plan, const Registry& registry, RunObserver& observer, const std::atomic<bool>& stop,
+            ClusterEpisodes* cluster)
       : plan_(plan),
         resolved_(plan.config),
         previous_(plan.previous ? &*plan.previous : nullptr),
@@ -115,9 +111,16 @@ class SingleRun {
         stop_(stop),
         task_(make_task(resolved_, registry)),
         algorithm_(registry.algorithm(resolved_.algorithm_name).create(resolved_.algorithm)),
-        evaluator_(*task_, settings_.threads, settings_.batch_width),
+        evaluator_(*task_, cluster != nullptr ? cluster->threads(settings_.threads) : settings_.threads,
+                   settings_.batch_width),
         ctx_{*task_, evaluator_, settings_.seed},
-        tests_(test_set(*task_)) {}
+        tests_(test_set(*task_)),
+        cluster_(cluster) {
+    if (cluster_ != nullptr) {
+      cluster_->begin_run(resolved_);
+      evaluator_.set_backend(cluster_);
+    }
+  }
 
   // Runs to the end (or until stopped). Returns true when the run finished.
   bool run(std::optional<int> stop_after, nlohmann::json& summary) {
@@ -145,6 +148,7 @@ class SingleRun {
     if (!resuming || changed) write_file_atomic(dir_ / "config.yaml", to_yaml(resolved_));
 
     const int planned = algorithm_->planned_generations();
+    const int first_generation = generation;
     observer_.run_started(plan_, generation, planned);
     const auto evaluations_at_start = evaluator_.counts().evaluations;
     const auto started = std::chrono::steady_clock::now();
@@ -169,6 +173,7 @@ class SingleRun {
     }
     const double wall =
         wall_before_ + std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (cluster_ != nullptr && generation > first_generation) report_traffic(generation - first_generation);
     if (stopped) {
       observer_.run_interrupted(dir_);
       return false;
@@ -207,6 +212,17 @@ class SingleRun {
     } catch (const std::exception& e) {
       throw UsageError(fmt::format("{}: corrupt checkpoint: {}", file.string(), e.what()));
     }
+  }
+
+  // What rank 0 sent and received over MPI for these generations (stderr; docs/performance.md reads it).
+  void report_traffic(int generations) const {
+    const ClusterTraffic& t = cluster_->traffic();
+    const auto per = [&](std::uint64_t bytes) { return static_cast<double>(bytes) / generations; };
+    spdlog::info(
+        "{}: {} ranks × {} threads; per generation {:.0f} bytes of candidates, {:.0f} of points and {:.0f} of "
+        "outcomes in {:.1f} work messages",
+        dir_.string(), cluster_->ranks(), evaluator_.threads(), per(t.candidate_bytes), per(t.point_bytes),
+        per(t.outcome_bytes), per(t.requests));
   }
 
   // SPEC §2 evaluations_to_solve: the evaluator sees solving outcomes on the success point among the training points;
@@ -281,21 +297,23 @@ class SingleRun {
 
   void log_generation(int generation, const GenerationReport& r, std::optional<int> champion_test, double wall) {
     const auto file = dir_ / "generations.csv";
-    std::ofstream out(file, std::ios::app);
-    if (!out) throw std::runtime_error(fmt::format("cannot write {}", file.string()));
+    std::string text;
     if (!header_written_ && (!std::filesystem::exists(file) || std::filesystem::file_size(file) == 0)) {
-      out << "generation,evaluations,episodes,simulation_steps,best_fitness,mean_fitness,champion_fitness";
-      for (const auto& [name, value] : r.extra) out << ',' << name;
-      if (settings_.test_every > 0) out << ",champion_test_solved";
-      out << ",wall_seconds\n";
+      text = "generation,evaluations,episodes,simulation_steps,best_fitness,mean_fitness,champion_fitness";
+      for (const auto& [name, value] : r.extra) text += ',' + name;
+      if (settings_.test_every > 0) text += ",champion_test_solved";
+      text += ",wall_seconds\n";
     }
-    header_written_ = true;
     const auto& c = evaluator_.counts();
-    out << fmt::format("{},{},{},{},{},{},{}", generation, c.evaluations, c.episodes, c.simulation_steps,
-                       r.best_fitness, r.mean_fitness, algorithm_->champion_fitness());
-    for (const auto& [name, value] : r.extra) out << ',' << fmt::format("{}", value);
-    if (settings_.test_every > 0) out << ',' << (champion_test ? std::to_string(*champion_test) : std::string());
-    out << fmt::format(",{:.3f}\n", wall);
+    text += fmt::format("{},{},{},{},{},{},{}", generation, c.evaluations, c.episodes, c.simulation_steps,
+                        r.best_fitness, r.mean_fitness, algorithm_->champion_fitness());
+    for (const auto& [name, value] : r.extra) text += fmt::format(",{}", value);
+    if (settings_.test_every > 0) text += ',' + (champion_test ? std::to_string(*champion_test) : std::string());
+    text += fmt::format(",{:.3f}\n", wall);
+    // One write per row: a failed write leaves at most a partial last row, which a resume drops with every row
+    // after the checkpoint.
+    append_to_file(file, text);
+    header_written_ = true;
   }
 
   void checkpoint(const std::string& identity, int generation, double wall, bool finished) {
@@ -353,6 +371,7 @@ class SingleRun {
   Evaluator evaluator_;
   RunContext ctx_;
   TestSet tests_;
+  ClusterEpisodes* cluster_;
   double wall_before_ = 0.0;
   bool header_written_ = false;
   std::string headline_;
@@ -413,6 +432,9 @@ ExperimentPlan plan_experiment(const RunOptions& options, const Registry& regist
       throw UsageError(fmt::format("experiment.test_every: task '{}' has no test set to judge the champion on",
                                    plan.config.task_name));
   }
+  if (const auto holder = FolderLock::holder(plan.out))
+    throw UsageError(fmt::format("{} is in use: {} is writing it; wait for it to end, or choose another folder",
+                                 plan.out.string(), *holder));
   if (!resuming && folder_has_files(plan.out))
     throw UsageError(
         fmt::format("output folder {} already holds files: choose another with --out, or continue that "
@@ -437,15 +459,16 @@ ExperimentPlan plan_experiment(const RunOptions& options, const Registry& regist
 }
 
 RunOutcome run_experiment(const ExperimentPlan& plan, const Registry& registry, RunObserver& observer,
-                          const std::atomic<bool>& stop) {
+                          const std::atomic<bool>& stop, ClusterEpisodes* cluster) {
   RunOutcome outcome;
   outcome.out_dir = plan.out;
   std::filesystem::create_directories(plan.out);
+  const FolderLock lock(plan.out, "neuroevo run");
   if (plan.several && !plan.resume) write_file_atomic(plan.out / "config.yaml", to_yaml(plan.config));
   nlohmann::json all = nlohmann::json::array();
   for (const RunPlan& run : plan.runs) {
     std::filesystem::create_directories(run.dir);
-    SingleRun single(run, registry, observer, stop);
+    SingleRun single(run, registry, observer, stop, cluster);
     nlohmann::json summary;
     if (!single.run(plan.stop_after, summary)) {
       outcome.interrupted = true;

@@ -8,6 +8,9 @@
 //  - Determinism: each episode batch writes to its own slots, counters are summed after the parallel section, and
 //    every order-dependent quantity (evaluations_to_solve) is defined by the (policy, point) order of the request.
 //    The result never depends on the thread count.
+//  - Where the episodes run: on this process's TBB threads, unless an EpisodeBackend is set (the host's MPI backend
+//    sends shares of every request to other processes). A piece of work gives the same outcomes wherever it runs, so
+//    a backend never changes a result.
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -47,6 +50,24 @@ struct OutcomeTable {
   double mean_fitness(std::size_t c) const;
 };
 
+// One piece of episode work: `policy` on every point of `points`, the outcomes written to `outcomes` (same size).
+struct EpisodeWork {
+  const Policy* policy = nullptr;
+  std::span<const Point> points;
+  std::span<Outcome> outcomes;
+};
+
+class Evaluator;
+
+// Runs an evaluator's episode work somewhere: a backend may send pieces to other processes and run the rest with
+// `local.simulate`. It must fill every piece's outcomes before it returns. Called from the thread that called
+// Evaluator::evaluate or judge, between parallel phases.
+class EpisodeBackend {
+ public:
+  virtual ~EpisodeBackend() = default;
+  virtual void run(std::span<const EpisodeWork> work, const Evaluator& local) = 0;
+};
+
 class Evaluator {
  public:
   // threads = 0: all cores. batch_width: lanes per lockstep batch.
@@ -66,6 +87,12 @@ class Evaluator {
   // in parallel within this evaluator's threads, in lockstep batches. Never counted and never cached; the result is
   // policy-major (outcomes[i * points.size() + k] for policy i on point k) and the same at any thread count.
   std::vector<Outcome> judge(std::span<const Policy* const> policies, std::span<const Point> points) const;
+
+  // Runs the pieces on this evaluator's threads (widest first, one task per piece), whatever the backend.
+  void simulate(std::span<const EpisodeWork> work) const;
+  // Sends the episode work of later requests through `backend` (nullptr: this process's threads). Not owned.
+  void set_backend(EpisodeBackend* backend) { backend_ = backend; }
+  int batch_width() const { return batch_width_; }
 
   const EvaluationCounts& counts() const { return counts_; }
   // Records that a solving policy exists now (found outside `evaluate`, e.g. the champion checked on the task's
@@ -94,6 +121,9 @@ class Evaluator {
   std::unordered_map<std::uint64_t, PolicyCache> cache_;
   EvaluationCounts counts_;
   std::optional<Point> success_point_;
+  EpisodeBackend* backend_ = nullptr;
+
+  void dispatch(std::span<const EpisodeWork> work) const;
 };
 
 }  // namespace neuroevo

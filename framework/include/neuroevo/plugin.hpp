@@ -14,7 +14,9 @@
 
 // Bumped whenever a public interface a plug-in compiles against changes incompatibly.
 // 2: Task API with action spaces and optional capabilities; Registrar entry point; settings declared once.
-#define NEUROEVO_PLUGIN_ABI_VERSION 3u
+// 3: trials within an episode (EpisodeBatch::new_trial, Controller::flush), task-defined goals.
+// 4: Evaluator gains an episode backend (the host's MPI distribution) and simulate().
+#define NEUROEVO_PLUGIN_ABI_VERSION 4u
 
 #define NEUROEVO_PLUGIN(fn)                                                                                 \
   extern "C" __attribute__((visibility("default"))) std::uint32_t neuroevo_plugin_abi_version() {           \

@@ -22,6 +22,7 @@
 
 #include "neuroevo/algorithm.hpp"
 #include "neuroevo/evaluator.hpp"
+#include "neuroevo/host/cluster.hpp"
 #include "neuroevo/host/config.hpp"
 #include "neuroevo/registry.hpp"
 
@@ -88,9 +89,11 @@ std::string run_identity(const ResolvedExperiment& resolved);
 int load_checkpoint(const nlohmann::json& checkpoint, const std::string& identity, Algorithm& algorithm,
                     Evaluator& evaluator, RunContext& ctx);
 
-// Executes a plan. Throws UsageError for a checkpoint that does not fit. When `stop` becomes true (the app's
-// Ctrl-C handler sets it) the run finishes the current generation, checkpoints and returns interrupted.
+// Executes a plan. Throws UsageError for a checkpoint that does not fit, or for an output folder another live
+// process holds (FolderLock). When `stop` becomes true (the app's Ctrl-C and SIGTERM handler sets it) the run
+// finishes the current generation, checkpoints and returns interrupted. With `cluster` (rank 0 of an MPI job) every
+// run's episodes are spread over the ranks; the results are the same bits.
 RunOutcome run_experiment(const ExperimentPlan& plan, const Registry& registry, RunObserver& observer,
-                          const std::atomic<bool>& stop);
+                          const std::atomic<bool>& stop, ClusterEpisodes* cluster = nullptr);
 
 }  // namespace neuroevo
