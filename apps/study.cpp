@@ -124,6 +124,7 @@ int serve_study(Cluster& cluster) {
   for (;;) {
     const ClusterMessage m = cluster.receive(0);
     if (m.tag == kTagEnd) return 0;
+    if (m.tag == kTagStudyStop) continue;  // meant for a run that ended as rank 0 sent it
     if (m.tag != kTagStudyRun) throw std::runtime_error(fmt::format("study: unexpected message {} from rank 0", m.tag));
     const auto job = nlohmann::json::parse(m.bytes);
     auto args = job.at("args").get<std::vector<std::string>>();
@@ -131,12 +132,15 @@ int serve_study(Cluster& cluster) {
     const auto started = Clock::now();
     const pid_t pid = spawn(self, args, job.at("log").get<std::string>());
     std::optional<int> code;
+    bool over = false;  // rank 0 ended the study while this run went on (it failed): stop the run, then leave
     while (!(code = child_exit(pid))) {
-      if (const auto stop = cluster.poll()) {
-        if (stop->tag == kTagStudyStop) kill(pid, SIGINT);
+      if (const auto m2 = cluster.poll()) {
+        if (m2->tag == kTagStudyStop || m2->tag == kTagEnd) kill(pid, SIGINT);
+        over = over || m2->tag == kTagEnd;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
+    if (over) return 0;
     const double seconds = std::chrono::duration<double>(Clock::now() - started).count();
     cluster.send(0, kTagStudyDone, nlohmann::json{{"code", *code}, {"seconds", seconds}}.dump());
   }

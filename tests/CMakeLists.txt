@@ -56,6 +56,11 @@ neuroevo_test(test_truck)
 target_include_directories(test_truck PRIVATE ${PROJECT_SOURCE_DIR}/plugins/truck_reversal)
 neuroevo_test(test_pinball)
 target_include_directories(test_pinball PRIVATE ${PROJECT_SOURCE_DIR}/plugins/pinball)
+neuroevo_test(test_cluster)
+# Runs and studies over MPI ranks, through mpirun: only in a build with MPI (NEUROEVO_MPI).
+if(NEUROEVO_HAVE_MPI)
+  neuroevo_test(test_mpi)
+endif()
 
 # The study statistics wrapper (scripts/study_stats.py) on Debian's Python with scipy.
 add_test(NAME StudyStats.KnownResults COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_study_stats.py)

@@ -44,8 +44,9 @@ nlohmann::json read_json_file(const std::filesystem::path& file) {
   return nlohmann::json::parse(slurp(file));
 }
 
-BackgroundCli::BackgroundCli(const std::vector<std::string>& args) {
-  std::vector<std::string> all{NEUROEVO_BIN};
+BackgroundCli::BackgroundCli(const std::vector<std::string>& args, const std::vector<std::string>& prefix) {
+  std::vector<std::string> all(prefix);
+  all.emplace_back(NEUROEVO_BIN);
   all.insert(all.end(), args.begin(), args.end());
   std::vector<char*> argv;
   argv.reserve(all.size() + 1);
@@ -56,7 +57,7 @@ BackgroundCli::BackgroundCli(const std::vector<std::string>& args) {
   posix_spawn_file_actions_addopen(&quiet, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&quiet, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
   pid_t pid = 0;
-  const int rc = posix_spawn(&pid, NEUROEVO_BIN, &quiet, nullptr, argv.data(), environ);
+  const int rc = posix_spawnp(&pid, all.front().c_str(), &quiet, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&quiet);
   if (rc != 0) throw std::runtime_error("cannot start " + std::string(NEUROEVO_BIN));
   pid_ = pid;
@@ -124,11 +125,15 @@ std::filesystem::path TempDir::write(const std::string& name, const std::string&
   return file;
 }
 
-CliResult run_cli(const std::vector<std::string>& args, const std::string& input, const std::vector<std::string>& env) {
+namespace {
+
+CliResult run_command(const std::vector<std::string>& prefix, const std::vector<std::string>& args,
+                      const std::string& input, const std::vector<std::string>& env) {
   TempDir io;
   const auto in = io.write("stdin", input);
   std::string cmd = "env";
   for (const auto& e : env) cmd += " " + quote(e);
+  for (const auto& p : prefix) cmd += " " + quote(p);
   cmd += " " + quote(NEUROEVO_BIN);
   for (const auto& a : args) cmd += " " + quote(a);
   cmd +=
@@ -139,6 +144,21 @@ CliResult run_cli(const std::vector<std::string>& args, const std::string& input
   r.out = slurp(io / "stdout");
   r.err = slurp(io / "stderr");
   return r;
+}
+
+}  // namespace
+
+CliResult run_cli(const std::vector<std::string>& args, const std::string& input, const std::vector<std::string>& env) {
+  return run_command({}, args, input, env);
+}
+
+CliResult run_cli_with(const std::vector<std::string>& prefix, const std::vector<std::string>& args) {
+  return run_command(prefix, args, "", {});
+}
+
+std::vector<std::string> mpirun_prefix(int ranks) {
+  return {"env", "OMPI_ALLOW_RUN_AS_ROOT=1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1", "mpirun", "-np",
+          std::to_string(ranks), "--oversubscribe"};
 }
 
 }  // namespace neuroevo::test

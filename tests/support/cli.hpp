@@ -19,11 +19,15 @@ struct CliResult {
 // NAME=value assignments for its environment.
 CliResult run_cli(const std::vector<std::string>& args, const std::string& input = "",
                   const std::vector<std::string>& env = {});
+// The same with `prefix` before the executable: a launcher such as mpirun_prefix(3), or `bash -c 'ulimit ...'`.
+CliResult run_cli_with(const std::vector<std::string>& prefix, const std::vector<std::string>& args);
+// `mpirun -np ranks --oversubscribe` (allowed to run as root, as CI does).
+std::vector<std::string> mpirun_prefix(int ranks);
 
 // A `neuroevo` process in the background (stdout and stderr to /dev/null), for tests that signal it.
 class BackgroundCli {
  public:
-  explicit BackgroundCli(const std::vector<std::string>& args);
+  explicit BackgroundCli(const std::vector<std::string>& args, const std::vector<std::string>& prefix = {});
   ~BackgroundCli();  // kills and reaps it if it still runs
   BackgroundCli(const BackgroundCli&) = delete;
   BackgroundCli& operator=(const BackgroundCli&) = delete;
