@@ -7,7 +7,8 @@ packages=(build-essential cmake ninja-build pkg-config
           libeigen3-dev libxsimd-dev libtbb-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
           libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
           clang libclang-rt-14-dev  # clang: the libFuzzer targets (scripts/fuzz.sh)
-          python3 python3-numpy python3-scipy python3-matplotlib python3-yaml graphviz)  # the study analysis step
+          python3 python3-numpy python3-scipy python3-matplotlib python3-yaml graphviz  # the study analysis step
+          libopenmpi-dev openmpi-bin)  # optional for users (NEUROEVO_MPI); the test suite runs the MPI tests
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

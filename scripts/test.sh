@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The test command (README, .ci/run): installs what is missing, configures, builds and runs every test three ways:
-#   1. the release suite (build/);
-#   2. the same suite under AddressSanitizer + UBSan (preset debug, build-debug/);
+#   1. the release suite (build/), with MPI: the MPI tests start mpirun (Open MPI) themselves;
+#   2. the same suite under AddressSanitizer + UBSan (preset debug, build-debug/), built without MPI: the
+#      one-process build every user without MPI gets;
 #   3. a short smoke run of each loader fuzzer (preset fuzz, build-fuzz/; scripts/fuzz.sh), FUZZ_SECONDS each (15).
 # Set NEUROEVO_TEST_QUICK=1 to run the release suite alone.
 set -euo pipefail

@@ -60,6 +60,9 @@ neuroevo_test(test_cluster)
 # Runs and studies over MPI ranks, through mpirun: only in a build with MPI (NEUROEVO_MPI).
 if(NEUROEVO_HAVE_MPI)
   neuroevo_test(test_mpi)
+  add_test(NAME Slurm.ScriptRunsAStudyOverRanksOutsideSlurm
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm_script.sh $<TARGET_FILE:neuroevo> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(Slurm.ScriptRunsAStudyOverRanksOutsideSlurm PROPERTIES TIMEOUT 300)
 endif()
 
 # The study statistics wrapper (scripts/study_stats.py) on Debian's Python with scipy.

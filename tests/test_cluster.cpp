@@ -10,6 +10,7 @@
 #include <csignal>
 #include <cstring>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "neuroevo/errors.hpp"
@@ -51,13 +52,13 @@ class LoopbackBackend final : public neuroevo::EpisodeBackend {
   explicit LoopbackBackend(const neuroevo::Evaluator& remote) : remote_(remote) {}
   void run(std::span<const neuroevo::EpisodeWork> work, const neuroevo::Evaluator& /*local*/) override {
     ++requests;
-    const auto message = neuroevo::encode_work(work, &candidate_bytes, &point_bytes);
-    const auto decoded = neuroevo::decode_work(message, neuroevo::test::registry());
+    const auto message = neuroevo::encode_work(work, ledger_, &candidate_bytes, &point_bytes);
+    const auto decoded = neuroevo::decode_work(message, neuroevo::test::registry(), store);
     std::vector<std::vector<neuroevo::Outcome>> outcomes(decoded.points.size());
     std::vector<neuroevo::EpisodeWork> rebuilt;
     for (std::size_t i = 0; i < decoded.points.size(); ++i) {
       outcomes[i].resize(decoded.points[i].size());
-      rebuilt.push_back({decoded.policies[decoded.policy_of[i]].get(), decoded.points[i], outcomes[i]});
+      rebuilt.push_back({decoded.policies[decoded.policy_of[i]].get(), decoded.points[i], outcomes[i], std::nullopt});
     }
     remote_.simulate(rebuilt);
     std::vector<neuroevo::Outcome> all;
@@ -68,12 +69,25 @@ class LoopbackBackend final : public neuroevo::EpisodeBackend {
       for (auto& o : piece.outcomes) o = back.at(at++);
     EXPECT_EQ(at, back.size());
   }
+  void retain(std::span<const std::uint64_t> live) override {
+    const std::set<std::uint64_t> keep(live.begin(), live.end());
+    for (auto it = ledger_.held.begin(); it != ledger_.held.end();) {
+      if (keep.contains(*it)) {
+        ++it;
+      } else {
+        ledger_.forget.push_back(*it);
+        it = ledger_.held.erase(it);
+      }
+    }
+  }
   int requests = 0;
   std::uint64_t candidate_bytes = 0;
   std::uint64_t point_bytes = 0;
+  neuroevo::PolicyStore store;  // the "other rank's" policies
 
  private:
   const neuroevo::Evaluator& remote_;
+  neuroevo::PolicyLedger ledger_;
 };
 
 std::size_t count_rows(const std::filesystem::path& file) {
@@ -121,19 +135,23 @@ TEST(Cluster, WorkMessagesCarryPoliciesThatActTheSame) {
   for (std::size_t i = 0; i < 9; ++i) {
     const auto part = all.subspan(i % 3 * 8, 8 - i % 3);
     here[i].resize(part.size());
-    work.push_back({policies[i / 3].get(), part, here[i]});
+    work.push_back({policies[i / 3].get(), part, here[i], std::uint64_t{40} + i / 3});
   }
   neuroevo::Evaluator evaluator(*task, 2, 8);
   evaluator.simulate(work);
 
   std::uint64_t candidate_bytes = 0, point_bytes = 0;
-  const std::string message = neuroevo::encode_work(work, &candidate_bytes, &point_bytes);
+  neuroevo::PolicyLedger ledger;
+  neuroevo::PolicyStore store;
+  const std::string message = neuroevo::encode_work(work, ledger, &candidate_bytes, &point_bytes);
+  EXPECT_EQ(ledger.held, (std::set<std::uint64_t>{40, 41, 42}));
   EXPECT_EQ(candidate_bytes + point_bytes, message.size());
   // 63 points of `dim` doubles (1: the Acrobot's starts are θ1), a 12-byte header per piece, a 4-byte piece count.
   const std::size_t dim = points.front().values.size();
   EXPECT_EQ(point_bytes, 4 + 9 * 12 + (8 + 7 + 6) * 3 * dim * 8);
-  const auto decoded = neuroevo::decode_work(message, neuroevo::test::registry());
+  const auto decoded = neuroevo::decode_work(message, neuroevo::test::registry(), store);
   ASSERT_EQ(decoded.policies.size(), 3u);  // each policy once, however many pieces use it
+  EXPECT_EQ(store.size(), 3u);
   ASSERT_EQ(decoded.points.size(), 9u);
   std::vector<neuroevo::EpisodeWork> rebuilt;
   for (std::size_t i = 0; i < 9; ++i) {
@@ -141,10 +159,25 @@ TEST(Cluster, WorkMessagesCarryPoliciesThatActTheSame) {
     EXPECT_EQ(decoded.points[i], std::vector<neuroevo::Point>(work[i].points.begin(), work[i].points.end()));
     EXPECT_EQ(decoded.policies[decoded.policy_of[i]]->to_json(), policies[i / 3]->to_json());
     there[i].resize(decoded.points[i].size());
-    rebuilt.push_back({decoded.policies[decoded.policy_of[i]].get(), decoded.points[i], there[i]});
+    rebuilt.push_back({decoded.policies[decoded.policy_of[i]].get(), decoded.points[i], there[i], std::nullopt});
   }
   evaluator.simulate(rebuilt);
   EXPECT_EQ(there, here);
+
+  // Sent again, the policies the rank holds travel as their ids alone; a forgotten one is refused.
+  std::uint64_t again_bytes = 0;
+  const std::string again = neuroevo::encode_work(work, ledger, &again_bytes);
+  EXPECT_LT(again_bytes * 20, candidate_bytes);
+  const auto from_store = neuroevo::decode_work(again, neuroevo::test::registry(), store);
+  EXPECT_EQ(from_store.policies[1].get(), decoded.policies[1].get());
+  ledger.held.erase(41);
+  ledger.forget.push_back(41);
+  (void)neuroevo::decode_work(neuroevo::encode_work(std::span(work).subspan(0, 3), ledger), neuroevo::test::registry(),
+                              store);
+  EXPECT_EQ(store.count(41), 0u);
+  neuroevo::PolicyLedger claims_all{{40, 41, 42}, {}};
+  EXPECT_THROW((void)neuroevo::decode_work(neuroevo::encode_work(work, claims_all), neuroevo::test::registry(), store),
+               std::runtime_error);
   int solved = 0;
   for (const auto& piece : here)
     for (const auto& o : piece) solved += o.solved ? 1 : 0;
@@ -154,7 +187,8 @@ TEST(Cluster, WorkMessagesCarryPoliciesThatActTheSame) {
   EXPECT_EQ(neuroevo::decode_outcomes(neuroevo::encode_outcomes(flat)), flat);
   EXPECT_EQ(neuroevo::encode_outcomes(flat).size(), 8 + flat.size() * 13);
   // A message cut short or with bytes left over is refused, never half read.
-  EXPECT_THROW((void)neuroevo::decode_work(message.substr(0, message.size() - 3), neuroevo::test::registry()),
+  neuroevo::PolicyStore fresh;
+  EXPECT_THROW((void)neuroevo::decode_work(message.substr(0, message.size() - 3), neuroevo::test::registry(), fresh),
                std::runtime_error);
   EXPECT_THROW((void)neuroevo::decode_outcomes(neuroevo::encode_outcomes(flat) + "x"), std::runtime_error);
 }
@@ -162,9 +196,9 @@ TEST(Cluster, WorkMessagesCarryPoliciesThatActTheSame) {
 TEST(Cluster, AnEvaluatorThroughTheWireFormatGivesTheSameTableAndCounts) {
   const auto task = neuroevo::test::make_task("acrobot_swingup", {{"max_steps", {"150", "test"}}});
   const auto policies = golden_champions();
-  const auto values = test_points(*task, 30);
+  const auto values = test_points(*task, 40);
   std::vector<neuroevo::IdentifiedPoint> points;
-  for (std::size_t k = 0; k < values.size(); ++k) points.push_back({k + 1, values[k]});
+  for (std::size_t k = 0; k < 30; ++k) points.push_back({k + 1, values[k]});
   points.push_back({100, values[3]});  // a second id for one value: one episode, two evaluations
   std::vector<neuroevo::Candidate> candidates;
   for (std::size_t i = 0; i < policies.size(); ++i) candidates.push_back({i + 7, policies[i].get()});
@@ -185,10 +219,24 @@ TEST(Cluster, AnEvaluatorThroughTheWireFormatGivesTheSameTableAndCounts) {
   // Cached outcomes never travel: the same request again sends nothing.
   (void)through.evaluate(candidates, points);
   EXPECT_EQ(backend.requests, 1);
+  // New points for the same candidates: the policies are not sent again.
+  const auto sent = backend.candidate_bytes;
+  std::vector<neuroevo::IdentifiedPoint> more;
+  for (std::size_t k = 30; k < 35; ++k) more.push_back({200 + k, values[k]});
+  EXPECT_EQ(through.evaluate(candidates, more).outcomes, plain.evaluate(candidates, more).outcomes);
+  EXPECT_EQ(backend.requests, 2);
+  EXPECT_LT((backend.candidate_bytes - sent) * 20, sent);
+  // A candidate the evaluator dropped is forgotten by the other side too.
+  const std::vector<std::uint64_t> live{7, 9};
+  through.retain(live, points);
+  const std::vector<neuroevo::IdentifiedPoint> last{{400, values[36]}, {401, values[37]}};
+  (void)through.evaluate(std::span(candidates).subspan(0, 1), last);
+  EXPECT_EQ(backend.store.count(8), 0u);
+  EXPECT_EQ(backend.store.size(), 2u);
   // judge goes through the backend too.
   std::vector<const neuroevo::Policy*> judged{policies[2].get(), policies[0].get()};
-  EXPECT_EQ(through.judge(judged, values), plain.judge(judged, values));
-  EXPECT_EQ(backend.requests, 2);
+  EXPECT_EQ(through.judge(judged, std::span(values).subspan(0, 30)), plain.judge(judged, std::span(values).subspan(0, 30)));
+  EXPECT_EQ(backend.requests, 4);
   EXPECT_GT(backend.candidate_bytes, 0u);
 }
 

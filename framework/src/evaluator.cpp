@@ -75,7 +75,7 @@ OutcomeTable Evaluator::evaluate(std::span<const Candidate> candidates, std::spa
     const std::span<Outcome> out(jobs[c].outcomes);
     for (std::size_t first = 0; first < all.size(); first += width) {
       const std::size_t lanes = std::min(width, all.size() - first);
-      work.push_back({candidates[c].policy, all.subspan(first, lanes), out.subspan(first, lanes)});
+      work.push_back({candidates[c].policy, all.subspan(first, lanes), out.subspan(first, lanes), candidates[c].id});
     }
   }
   dispatch(work);
@@ -115,7 +115,8 @@ std::vector<Outcome> Evaluator::judge(std::span<const Policy* const> policies, s
   for (std::size_t i = 0; i < policies.size(); ++i)
     for (std::size_t first = 0; first < points.size(); first += width) {
       const std::size_t lanes = std::min(width, points.size() - first);
-      work.push_back({policies[i], points.subspan(first, lanes), out.subspan(i * points.size() + first, lanes)});
+      work.push_back(
+          {policies[i], points.subspan(first, lanes), out.subspan(i * points.size() + first, lanes), std::nullopt});
     }
   dispatch(work);
   return outcomes;
@@ -168,6 +169,7 @@ void Evaluator::retain(std::span<const std::uint64_t> live_policies, std::span<c
     point_values.insert(p.point);
   }
   std::erase_if(cache_, [&](const auto& entry) { return !policies.contains(entry.first); });
+  if (backend_ != nullptr) backend_->retain(live_policies);
   std::vector<PolicyCache*> caches;
   caches.reserve(cache_.size());
   for (auto& entry : cache_) caches.push_back(&entry.second);

@@ -3,6 +3,7 @@
 #include "neuroevo/host/cluster.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <stdexcept>
 #include <thread>
@@ -70,23 +71,31 @@ class Reader {
 
 }  // namespace
 
-std::string encode_work(std::span<const EpisodeWork> work, std::uint64_t* candidate_bytes,
+std::string encode_work(std::span<const EpisodeWork> work, PolicyLedger& ledger, std::uint64_t* candidate_bytes,
                         std::uint64_t* point_bytes) {
   // Each distinct policy once, in order of first use.
-  std::vector<const Policy*> policies;
+  std::vector<const EpisodeWork*> firsts;
   std::vector<std::uint32_t> policy_of;
   policy_of.reserve(work.size());
   for (const auto& piece : work) {
-    auto it = std::find(policies.begin(), policies.end(), piece.policy);
-    if (it == policies.end()) {
-      policies.push_back(piece.policy);
-      it = policies.end() - 1;
+    auto it = std::find_if(firsts.begin(), firsts.end(), [&](const EpisodeWork* f) { return f->policy == piece.policy; });
+    if (it == firsts.end()) {
+      firsts.push_back(&piece);
+      it = firsts.end() - 1;
     }
-    policy_of.push_back(static_cast<std::uint32_t>(it - policies.begin()));
+    policy_of.push_back(static_cast<std::uint32_t>(it - firsts.begin()));
   }
-  nlohmann::json all = nlohmann::json::array();
-  for (const Policy* p : policies) all.push_back(p->to_json());
-  const std::vector<std::uint8_t> packed = nlohmann::json::to_msgpack(all);
+  nlohmann::json policies = nlohmann::json::array();
+  for (const EpisodeWork* f : firsts) {
+    nlohmann::json entry = nlohmann::json::object();
+    if (f->policy_id) entry["id"] = *f->policy_id;
+    if (!f->policy_id || !ledger.held.contains(*f->policy_id)) entry["policy"] = f->policy->to_json();
+    if (f->policy_id) ledger.held.insert(*f->policy_id);
+    policies.push_back(std::move(entry));
+  }
+  const nlohmann::json head = {{"forget", ledger.forget}, {"policies", policies}};
+  ledger.forget.clear();
+  const std::vector<std::uint8_t> packed = nlohmann::json::to_msgpack(head);
   Writer w;
   w.put_bytes(std::string(packed.begin(), packed.end()));
   const std::size_t after_policies = w.size();
@@ -107,12 +116,24 @@ std::string encode_work(std::span<const EpisodeWork> work, std::uint64_t* candid
   return w.take();
 }
 
-DecodedWork decode_work(const std::string& bytes, const Registry& registry) {
+DecodedWork decode_work(const std::string& bytes, const Registry& registry, PolicyStore& store) {
   Reader r(bytes);
   DecodedWork d;
   const std::string packed = r.get_bytes();
-  const nlohmann::json all = nlohmann::json::from_msgpack(packed);
-  for (const auto& j : all) d.policies.push_back(registry.load_policy(j));
+  const nlohmann::json head = nlohmann::json::from_msgpack(packed);
+  for (const auto& id : head.at("forget")) store.erase(id.get<std::uint64_t>());
+  for (const auto& entry : head.at("policies")) {
+    std::shared_ptr<const Policy> policy;
+    if (entry.contains("policy")) {
+      policy = registry.load_policy(entry.at("policy"));
+      if (entry.contains("id")) store[entry.at("id").get<std::uint64_t>()] = policy;
+    } else {
+      const auto it = store.find(entry.at("id").get<std::uint64_t>());
+      if (it == store.end()) throw std::runtime_error("cluster message names a policy this rank does not hold");
+      policy = it->second;
+    }
+    d.policies.push_back(std::move(policy));
+  }
   const auto pieces = r.get<std::uint32_t>();
   d.points.resize(pieces);
   d.policy_of.resize(pieces);
@@ -158,10 +179,27 @@ void ClusterEpisodes::begin_run(const ResolvedExperiment& config) {
   const std::string yaml = to_yaml(config);
   for (int r = 1; r < cluster_.size(); ++r) cluster_.send(r, kTagBeginRun, yaml);
   traffic_ = {};
+  ledgers_.assign(static_cast<std::size_t>(cluster_.size()), {});
+}
+
+void ClusterEpisodes::retain(std::span<const std::uint64_t> live) {
+  const std::set<std::uint64_t> keep(live.begin(), live.end());
+  for (auto& ledger : ledgers_) {
+    for (auto it = ledger.held.begin(); it != ledger.held.end();) {
+      if (keep.contains(*it)) {
+        ++it;
+      } else {
+        ledger.forget.push_back(*it);
+        it = ledger.held.erase(it);
+      }
+    }
+  }
 }
 
 void ClusterEpisodes::run(std::span<const EpisodeWork> work, const Evaluator& local) {
   const int ranks = cluster_.size();
+  traffic_.pieces += work.size();
+  for (const auto& piece : work) traffic_.episodes += piece.points.size();
   if (ranks <= 1) {
     local.simulate(work);
     return;
@@ -173,13 +211,27 @@ void ClusterEpisodes::run(std::span<const EpisodeWork> work, const Evaluator& lo
                    [&](std::size_t x, std::size_t y) { return work[x].points.size() > work[y].points.size(); });
   std::vector<std::vector<EpisodeWork>> share(static_cast<std::size_t>(ranks));
   for (std::size_t i = 0; i < order.size(); ++i) share[i % share.size()].push_back(work[order[i]]);
+  using Clock = std::chrono::steady_clock;
+  const auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  auto t = Clock::now();
   for (int r = 1; r < ranks; ++r) {
     const auto& mine = share[static_cast<std::size_t>(r)];
     if (mine.empty()) continue;
-    cluster_.send(r, kTagWork, encode_work(mine, &traffic_.candidate_bytes, &traffic_.point_bytes));
+    cluster_.send(r, kTagWork,
+                  encode_work(mine, ledgers_.at(static_cast<std::size_t>(r)), &traffic_.candidate_bytes,
+                              &traffic_.point_bytes));
     ++traffic_.requests;
   }
+  traffic_.send_seconds += since(t);
+  t = Clock::now();
   local.simulate(share[0]);
+  traffic_.local_seconds += since(t);
+  t = Clock::now();
+  struct Waited {
+    double& total;
+    Clock::time_point from;
+    ~Waited() { total += std::chrono::duration<double>(Clock::now() - from).count(); }
+  } const waited{traffic_.wait_seconds, t};
   for (int r = 1; r < ranks; ++r) {
     const auto& mine = share[static_cast<std::size_t>(r)];
     if (mine.empty()) continue;
@@ -215,6 +267,7 @@ int serve_runs(Cluster& cluster, const Registry& registry) {
   std::unique_ptr<ResolvedExperiment> config;
   std::unique_ptr<Task> task;
   std::unique_ptr<Evaluator> evaluator;
+  PolicyStore store;
   for (;;) {
     ClusterMessage m = cluster.receive(0);
     switch (m.tag) {
@@ -222,6 +275,7 @@ int serve_runs(Cluster& cluster, const Registry& registry) {
         return 0;
       case kTagBeginRun: {
         evaluator.reset();
+        store.clear();
         task.reset();
         config = std::make_unique<ResolvedExperiment>(
             resolve_experiment(parse_experiment_config(m.bytes, "config sent by rank 0"), registry));
@@ -232,13 +286,13 @@ int serve_runs(Cluster& cluster, const Registry& registry) {
       }
       case kTagWork: {
         if (!evaluator) throw std::runtime_error("work arrived before its run began");
-        const DecodedWork d = decode_work(m.bytes, registry);
+        const DecodedWork d = decode_work(m.bytes, registry, store);
         std::vector<std::vector<Outcome>> outcomes(d.points.size());
         std::vector<EpisodeWork> work;
         work.reserve(d.points.size());
         for (std::size_t i = 0; i < d.points.size(); ++i) {
           outcomes[i].resize(d.points[i].size());
-          work.push_back({d.policies[d.policy_of[i]].get(), d.points[i], outcomes[i]});
+          work.push_back({d.policies[d.policy_of[i]].get(), d.points[i], outcomes[i], std::nullopt});
         }
         evaluator->simulate(work);
         std::vector<Outcome> all;

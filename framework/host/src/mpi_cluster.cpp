@@ -67,13 +67,20 @@ class MpiCluster final : public Cluster {
   }
 
   ClusterMessage receive(int from) override {
-    // Polls with short sleeps rather than blocking in MPI_Probe, which spins a core: a rank waiting for the next
-    // generation leaves the cores to the ranks at work.
+    // A generation can take a few milliseconds, so the answer is awaited by polling (yielding the core) for the first
+    // half millisecond, then with sleeps of at most half a millisecond: never blocked in MPI_Probe, which spins a core
+    // at full speed, so that a rank waiting for the next generation leaves an oversubscribed node's cores to the
+    // ranks at work.
+    const auto waiting_since = std::chrono::steady_clock::now();
     auto pause = std::chrono::microseconds(20);
     for (;;) {
       if (auto m = probe(from)) return std::move(*m);
+      if (std::chrono::steady_clock::now() - waiting_since < std::chrono::microseconds(500)) {
+        std::this_thread::yield();
+        continue;
+      }
       std::this_thread::sleep_for(pause);
-      pause = std::min(pause * 2, std::chrono::microseconds(2000));
+      pause = std::min(pause * 2, std::chrono::microseconds(500));
     }
   }
 

@@ -218,11 +218,14 @@ class SingleRun {
   void report_traffic(int generations) const {
     const ClusterTraffic& t = cluster_->traffic();
     const auto per = [&](std::uint64_t bytes) { return static_cast<double>(bytes) / generations; };
+    const auto ms = [&](double seconds) { return 1000.0 * seconds / generations; };
     spdlog::info(
         "{}: {} ranks × {} threads; per generation {:.0f} bytes of candidates, {:.0f} of points and {:.0f} of "
-        "outcomes in {:.1f} work messages",
+        "outcomes in {:.1f} work messages ({:.1f} pieces, {:.1f} episodes); rank 0 spent {:.2f} ms sending, {:.2f} ms "
+        "on its own share and {:.2f} ms waiting for the others",
         dir_.string(), cluster_->ranks(), evaluator_.threads(), per(t.candidate_bytes), per(t.point_bytes),
-        per(t.outcome_bytes), per(t.requests));
+        per(t.outcome_bytes), per(t.requests), per(t.pieces), per(t.episodes), ms(t.send_seconds),
+        ms(t.local_seconds), ms(t.wait_seconds));
   }
 
   // SPEC §2 evaluations_to_solve: the evaluator sees solving outcomes on the success point among the training points;

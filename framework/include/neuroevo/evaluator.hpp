@@ -51,10 +51,13 @@ struct OutcomeTable {
 };
 
 // One piece of episode work: `policy` on every point of `points`, the outcomes written to `outcomes` (same size).
+// `policy_id` is the candidate's id when the policy came from `evaluate` (an id always names the same policy within
+// a run, so a backend may keep the policy under it); empty for `judge`'s diagnostic episodes.
 struct EpisodeWork {
   const Policy* policy = nullptr;
   std::span<const Point> points;
   std::span<Outcome> outcomes;
+  std::optional<std::uint64_t> policy_id;
 };
 
 class Evaluator;
@@ -66,6 +69,8 @@ class EpisodeBackend {
  public:
   virtual ~EpisodeBackend() = default;
   virtual void run(std::span<const EpisodeWork> work, const Evaluator& local) = 0;
+  // The evaluator dropped every policy id not in `live` (Evaluator::retain): a backend keeping policies by id may too.
+  virtual void retain(std::span<const std::uint64_t> /*live*/) {}
 };
 
 class Evaluator {

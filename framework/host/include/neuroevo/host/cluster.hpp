@@ -12,8 +12,10 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <set>
 #include <span>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "neuroevo/evaluator.hpp"
@@ -65,22 +67,38 @@ enum ClusterTag : int {
   kTagStudyStop = 12, // study: rank 0 → r: interrupt the run under way (Ctrl-C, SIGTERM)
 };
 
+// What rank 0 knows another rank holds: the ids of the policies it was sent, and those it may now forget.
+struct PolicyLedger {
+  std::set<std::uint64_t> held;
+  std::vector<std::uint64_t> forget;
+};
+// The policies a rank keeps by id.
+using PolicyStore = std::unordered_map<std::uint64_t, std::shared_ptr<const Policy>>;
+
 // Bytes rank 0 sent and received for one run's evaluations (docs/performance.md).
 struct ClusterTraffic {
   std::uint64_t requests = 0;        // work messages sent
+  std::uint64_t pieces = 0;          // pieces of work in all (every rank's, rank 0's own included)
+  std::uint64_t episodes = 0;        // episodes in those pieces
   std::uint64_t candidate_bytes = 0; // serialized policies sent
   std::uint64_t point_bytes = 0;     // points sent
   std::uint64_t outcome_bytes = 0;   // outcomes received
+  double send_seconds = 0.0;         // encoding and sending the work
+  double local_seconds = 0.0;        // simulating rank 0's own share
+  double wait_seconds = 0.0;         // waiting for and decoding the other ranks' outcomes
 };
 
 // Rank 0's episode backend: splits each request's pieces over the ranks (round-robin in widest-first order, rank 0
-// included), sends every other rank its pieces, simulates its own, then collects.
+// included), sends every other rank its pieces, simulates its own, then collects. Every rank keeps the policies it
+// was sent under their candidate ids for as long as the evaluator keeps them (Evaluator::retain), so a policy
+// travels to a rank once, not every generation.
 class ClusterEpisodes final : public EpisodeBackend {
  public:
   explicit ClusterEpisodes(Cluster& cluster) : cluster_(cluster) {}
   // Tells every rank that a run with this resolved config starts (they build its task).
   void begin_run(const ResolvedExperiment& config);
   void run(std::span<const EpisodeWork> work, const Evaluator& local) override;
+  void retain(std::span<const std::uint64_t> live) override;
   const ClusterTraffic& traffic() const { return traffic_; }
   int ranks() const { return cluster_.size(); }
   int threads(int configured) const { return cluster_.threads(configured); }
@@ -94,22 +112,25 @@ class ClusterEpisodes final : public EpisodeBackend {
   Cluster& cluster_;
   ClusterTraffic traffic_;
   bool ended_ = false;
+  std::vector<PolicyLedger> ledgers_;  // per rank: what it holds, what it may forget
 };
 
 // Ranks > 0 of a `run`: build each run's task as rank 0 announces it, simulate the work sent, until kTagEnd.
 // Returns the exit code (0).
 int serve_runs(Cluster& cluster, const Registry& registry);
 
-// The wire format of one work message (exposed for tests): the policies' JSON and the pieces as (policy index,
-// points), and of the outcomes sent back.
-std::string encode_work(std::span<const EpisodeWork> work, std::uint64_t* candidate_bytes = nullptr,
+// The wire format of one work message (exposed for tests): the ids to forget, then each distinct policy once (its
+// id and, unless `ledger` says the rank holds it, its JSON), then the pieces as (policy index, points); and of the
+// outcomes sent back. encode_work records in `ledger` what the rank holds after it; decode_work applies the message
+// to `store`.
+std::string encode_work(std::span<const EpisodeWork> work, PolicyLedger& ledger, std::uint64_t* candidate_bytes = nullptr,
                         std::uint64_t* point_bytes = nullptr);
 struct DecodedWork {
-  std::vector<std::unique_ptr<Policy>> policies;
+  std::vector<std::shared_ptr<const Policy>> policies;
   std::vector<std::vector<Point>> points;  // per piece
   std::vector<std::size_t> policy_of;      // per piece
 };
-DecodedWork decode_work(const std::string& bytes, const Registry& registry);
+DecodedWork decode_work(const std::string& bytes, const Registry& registry, PolicyStore& store);
 std::string encode_outcomes(std::span<const Outcome> outcomes);
 std::vector<Outcome> decode_outcomes(const std::string& bytes);
 
