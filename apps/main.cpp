@@ -42,9 +42,10 @@ std::int64_t monotonic_ns() {
   return static_cast<std::int64_t>(now.tv_sec) * 1'000'000'000 + now.tv_nsec;
 }
 
-// The first SIGINT or SIGTERM (what a cluster's scheduler sends before it kills a job) asks for a stop after the generation under way (checkpoint, exit 130). A second one stops at
-// once, but only when it comes at least a second later: `timeout -s INT` and `kill -INT -PGID` deliver the same
-// interrupt twice within microseconds (to the process and to its group), and that is one request, not two.
+// The first SIGINT or SIGTERM (what a cluster's scheduler sends before it kills a job) asks for a stop after the
+// generation under way (checkpoint, exit 130). A second one stops at once, but only when it comes at least a second
+// later: `timeout -s INT` and `kill -INT -PGID` deliver the same interrupt twice within microseconds (to the process
+// and to its group), and that is one request, not two.
 void on_interrupt(int signal) {
   const std::int64_t now = monotonic_ns();
   if (!g_stop.exchange(true)) {
@@ -79,7 +80,8 @@ class ConsoleObserver final : public neuroevo::RunObserver {
     if (!headline.empty()) fmt::print("{}\n", headline);
     std::vector<std::string> files;
     for (const auto& e : std::filesystem::directory_iterator(dir))
-      if (e.is_regular_file() && e.path().filename() != neuroevo::kFolderLockName) files.push_back(e.path().filename().string());
+      if (e.is_regular_file() && e.path().filename() != neuroevo::kFolderLockName)
+        files.push_back(e.path().filename().string());
     std::sort(files.begin(), files.end());
     fmt::print("results in {}/: {}\n", dir.string(), fmt::join(files, ", "));
     std::fflush(stdout);
@@ -188,8 +190,8 @@ int run_cli(int argc, char** argv, neuroevo::Registry& registry, neuroevo::Clust
   const bool worker = cluster != nullptr && cluster->rank() > 0;
   auto logger = spdlog::stderr_color_mt("neuroevo");
   logger->set_pattern(worker ? fmt::format("neuroevo: rank {}: %l: %v", cluster->rank()) : "neuroevo: %l: %v");
-  logger->set_level(spdlog::level::from_str((quiet || worker) && log_level == "info" ? std::string("warn")
-                                                                                      : log_level));
+  logger->set_level(
+      spdlog::level::from_str((quiet || worker) && log_level == "info" ? std::string("warn") : log_level));
   spdlog::set_default_logger(logger);
 
   neuroevo::register_builtins(registry);
@@ -236,8 +238,7 @@ int run_cli(int argc, char** argv, neuroevo::Registry& registry, neuroevo::Clust
   if (cluster != nullptr) episodes.emplace(*cluster);
   const neuroevo::ExperimentPlan plan = neuroevo::plan_experiment(run_options, registry);
   ConsoleObserver observer(!quiet);
-  const auto outcome =
-      neuroevo::run_experiment(plan, registry, observer, g_stop, episodes ? &*episodes : nullptr);
+  const auto outcome = neuroevo::run_experiment(plan, registry, observer, g_stop, episodes ? &*episodes : nullptr);
   if (outcome.interrupted) {
     fmt::print(stderr, "stopped after a checkpoint; continue with: neuroevo run --resume {}\n",
                outcome.out_dir.string());

@@ -171,11 +171,10 @@ int study_command(const Registry& registry, const StudyOptions& options, const s
   // One process: --jobs children at once, the cores shared among them. A cluster: one run per rank, each rank using
   // its share of its node's cores (--jobs does not apply).
   const int ranks = cluster != nullptr ? cluster->size() : 1;
-  const int jobs =
-      cluster != nullptr
-          ? ranks
-          : std::max(1, std::min<int>(options.jobs.value_or(spec.jobs > 0 ? spec.jobs : cores),
-                                      std::max<int>(1, static_cast<int>(todo.size()))));
+  const int jobs = cluster != nullptr
+                       ? ranks
+                       : std::max(1, std::min<int>(options.jobs.value_or(spec.jobs > 0 ? spec.jobs : cores),
+                                                   std::max<int>(1, static_cast<int>(todo.size()))));
   const int threads = cluster != nullptr ? cluster->threads(0) : std::max(1, cores / jobs);
 
   if (const auto holder = FolderLock::holder(plan.out))
@@ -187,9 +186,8 @@ int study_command(const Registry& registry, const StudyOptions& options, const s
   write_json_atomic(plan.out / "study.json", spec.to_json());
   const auto total = plan.runs.size();
   const auto done_before = total - todo.size();
-  fmt::print(stderr, "study {}: {} arms × {} runs = {} runs{}; {} × {} thread{} → {}\n", spec.name,
-             spec.arms.size(), spec.runs, total,
-             done_before > 0 ? fmt::format(" ({} already done)", done_before) : std::string(),
+  fmt::print(stderr, "study {}: {} arms × {} runs = {} runs{}; {} × {} thread{} → {}\n", spec.name, spec.arms.size(),
+             spec.runs, total, done_before > 0 ? fmt::format(" ({} already done)", done_before) : std::string(),
              cluster != nullptr ? fmt::format("{} MPI ranks", ranks) : fmt::format("{} at once", jobs), threads,
              threads == 1 ? "" : "s", plan.out.string());
 

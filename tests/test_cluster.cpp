@@ -148,7 +148,8 @@ TEST(Cluster, WorkMessagesCarryPoliciesThatActTheSame) {
   EXPECT_EQ(candidate_bytes + point_bytes, message.size());
   // 63 points of `dim` doubles (1: the Acrobot's starts are θ1), a 12-byte header per piece, a 4-byte piece count.
   const std::size_t dim = points.front().values.size();
-  EXPECT_EQ(point_bytes, 4 + 9 * 12 + (8 + 7 + 6) * 3 * dim * 8);
+  const std::size_t header = 112, values = 63;  // 4 + 9 × 12 bytes; (8 + 7 + 6) × 3 points
+  EXPECT_EQ(point_bytes, header + values * dim * 8);
   const auto decoded = neuroevo::decode_work(message, neuroevo::test::registry(), store);
   ASSERT_EQ(decoded.policies.size(), 3u);  // each policy once, however many pieces use it
   EXPECT_EQ(store.size(), 3u);
@@ -235,7 +236,8 @@ TEST(Cluster, AnEvaluatorThroughTheWireFormatGivesTheSameTableAndCounts) {
   EXPECT_EQ(backend.store.size(), 2u);
   // judge goes through the backend too.
   std::vector<const neuroevo::Policy*> judged{policies[2].get(), policies[0].get()};
-  EXPECT_EQ(through.judge(judged, std::span(values).subspan(0, 30)), plain.judge(judged, std::span(values).subspan(0, 30)));
+  EXPECT_EQ(through.judge(judged, std::span(values).subspan(0, 30)),
+            plain.judge(judged, std::span(values).subspan(0, 30)));
   EXPECT_EQ(backend.requests, 4);
   EXPECT_GT(backend.candidate_bytes, 0u);
 }
@@ -274,12 +276,13 @@ TEST(FolderLock, ARunRefusesAFolderAnotherLiveRunIsWriting) {
   ASSERT_TRUE(neuroevo::test::BackgroundCli::wait_until(
       [&] { return std::filesystem::exists(out / "generations.csv") && count_rows(out / "generations.csv") >= 1; }));
   for (const auto& args : std::vector<std::vector<std::string>>{{"run", "--resume", out.string(), "--quiet"},
-                                                                 {"run", cfg.string(), "--out", out.string()}}) {
+                                                                {"run", cfg.string(), "--out", out.string()}}) {
     const auto r = run_cli(args);
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_NE(r.err.find(out.string() + " is in use: neuroevo run (process "), std::string::npos) << r.err;
   }
-  ASSERT_TRUE(neuroevo::test::BackgroundCli::wait_until([&] { return std::filesystem::exists(out / "checkpoint.json"); }));
+  ASSERT_TRUE(
+      neuroevo::test::BackgroundCli::wait_until([&] { return std::filesystem::exists(out / "checkpoint.json"); }));
   busy.signal(SIGKILL);
   busy.wait();
   // A run killed outright leaves the folder free: the lock was the kernel's.
@@ -346,9 +349,9 @@ TEST(Runner, AWritePastAFileSizeLimitLeavesTheLastCheckpoint) {
   // A limit (ulimit -f, KiB) below the checkpoint's size but above every other file the run writes before it.
   const auto limit = checkpoint.size() / 1024 / 2;
   ASSERT_GT(limit, 8u);
-  const auto r = neuroevo::test::run_cli_with(
-      {"bash", "-c", "ulimit -f " + std::to_string(limit) + " && exec \"$@\"", "bash"},
-      {"run", "--resume", out.string(), "--quiet"});
+  const auto r =
+      neuroevo::test::run_cli_with({"bash", "-c", "ulimit -f " + std::to_string(limit) + " && exec \"$@\"", "bash"},
+                                   {"run", "--resume", out.string(), "--quiet"});
   expect_failed_write(r, out, checkpoint, "File too large");
   // Once there is room, the run continues from that checkpoint to the same result as an uninterrupted one.
   ASSERT_EQ(run_cli({"run", "--resume", out.string(), "--quiet"}).exit_code, 0);

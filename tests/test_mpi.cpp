@@ -122,8 +122,8 @@ int holder_pid(const std::filesystem::path& dir) {
 
 TEST(Mpi, ARunIsBitIdenticalAtOneTwoAndThreeRanks) {
   TempDir dir;
-  for (const auto& [name, config] : std::vector<std::pair<std::string, const char*>>{
-           {"sbb", kSbb}, {"hsbb", kHsbb}, {"neat", kNeat}}) {
+  for (const auto& [name, config] :
+       std::vector<std::pair<std::string, const char*>>{{"sbb", kSbb}, {"hsbb", kHsbb}, {"neat", kNeat}}) {
     const auto cfg = dir.write(name + ".yaml", config);
     const auto single = dir / (name + "-single");
     const auto r = run_cli({"run", cfg.string(), "--out", single.string(), "--quiet"});
@@ -212,8 +212,7 @@ analysis:
   const auto two = dir / "two";
   r = run_cli_with(mpirun_prefix(2), {"study", study.string(), "--out", two.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.err.find("study mpi_tiny: 2 arms × 3 runs = 6 runs; 2 MPI ranks × 1 thread"), std::string::npos)
-      << r.err;
+  EXPECT_NE(r.err.find("study mpi_tiny: 2 arms × 3 runs = 6 runs; 2 MPI ranks × 1 thread"), std::string::npos) << r.err;
   const auto without_wall = [](const std::filesystem::path& d) {
     std::string s = slurp(d / "runs.csv");
     return std::regex_replace(s, std::regex(",[0-9.e+-]+\n"), "\n");  // wall_seconds is the last column

@@ -157,8 +157,13 @@ CliResult run_cli_with(const std::vector<std::string>& prefix, const std::vector
 }
 
 std::vector<std::string> mpirun_prefix(int ranks) {
-  return {"env", "OMPI_ALLOW_RUN_AS_ROOT=1", "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1", "mpirun", "-np",
-          std::to_string(ranks), "--oversubscribe"};
+  return {"env",
+          "OMPI_ALLOW_RUN_AS_ROOT=1",
+          "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1",
+          "mpirun",
+          "-np",
+          std::to_string(ranks),
+          "--oversubscribe"};
 }
 
 }  // namespace neuroevo::test

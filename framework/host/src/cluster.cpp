@@ -78,7 +78,8 @@ std::string encode_work(std::span<const EpisodeWork> work, PolicyLedger& ledger,
   std::vector<std::uint32_t> policy_of;
   policy_of.reserve(work.size());
   for (const auto& piece : work) {
-    auto it = std::find_if(firsts.begin(), firsts.end(), [&](const EpisodeWork* f) { return f->policy == piece.policy; });
+    auto it =
+        std::find_if(firsts.begin(), firsts.end(), [&](const EpisodeWork* f) { return f->policy == piece.policy; });
     if (it == firsts.end()) {
       firsts.push_back(&piece);
       it = firsts.end() - 1;
@@ -217,9 +218,9 @@ void ClusterEpisodes::run(std::span<const EpisodeWork> work, const Evaluator& lo
   for (int r = 1; r < ranks; ++r) {
     const auto& mine = share[static_cast<std::size_t>(r)];
     if (mine.empty()) continue;
-    cluster_.send(r, kTagWork,
-                  encode_work(mine, ledgers_.at(static_cast<std::size_t>(r)), &traffic_.candidate_bytes,
-                              &traffic_.point_bytes));
+    cluster_.send(
+        r, kTagWork,
+        encode_work(mine, ledgers_.at(static_cast<std::size_t>(r)), &traffic_.candidate_bytes, &traffic_.point_bytes));
     ++traffic_.requests;
   }
   traffic_.send_seconds += since(t);

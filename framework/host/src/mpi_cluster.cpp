@@ -7,8 +7,8 @@
 #include <chrono>
 #include <cstdlib>
 #include <limits>
-#include <string>
 #include <stdexcept>
+#include <string>
 #include <thread>
 
 #include <fmt/format.h>
@@ -103,9 +103,9 @@ class MpiCluster final : public Cluster {
     m.source = status.MPI_SOURCE;
     m.tag = status.MPI_TAG;
     m.bytes.resize(static_cast<std::size_t>(count));
-    check(MPI_Recv(m.bytes.data(), count, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD,
-                   MPI_STATUS_IGNORE),
-          "MPI_Recv");
+    check(
+        MPI_Recv(m.bytes.data(), count, MPI_BYTE, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE),
+        "MPI_Recv");
     return m;
   }
 

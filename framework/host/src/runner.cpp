@@ -224,8 +224,8 @@ class SingleRun {
         "outcomes in {:.1f} work messages ({:.1f} pieces, {:.1f} episodes); rank 0 spent {:.2f} ms sending, {:.2f} ms "
         "on its own share and {:.2f} ms waiting for the others",
         dir_.string(), cluster_->ranks(), evaluator_.threads(), per(t.candidate_bytes), per(t.point_bytes),
-        per(t.outcome_bytes), per(t.requests), per(t.pieces), per(t.episodes), ms(t.send_seconds),
-        ms(t.local_seconds), ms(t.wait_seconds));
+        per(t.outcome_bytes), per(t.requests), per(t.pieces), per(t.episodes), ms(t.send_seconds), ms(t.local_seconds),
+        ms(t.wait_seconds));
   }
 
   // SPEC §2 evaluations_to_solve: the evaluator sees solving outcomes on the success point among the training points;

@@ -58,13 +58,13 @@ bool built_with_mpi();
 
 // Message tags of the run protocol.
 enum ClusterTag : int {
-  kTagEnd = 1,        // rank 0 → all: the job is over
-  kTagBeginRun = 2,   // rank 0 → all: a run starts; bytes: its resolved config (YAML)
-  kTagWork = 3,       // rank 0 → r: episode work; bytes: see ClusterEpisodes
-  kTagOutcomes = 4,   // r → rank 0: the outcomes of that work
-  kTagStudyRun = 10,  // study: rank 0 → r: run this (JSON: args, log)
-  kTagStudyDone = 11, // study: r → rank 0: JSON {code, seconds}
-  kTagStudyStop = 12, // study: rank 0 → r: interrupt the run under way (Ctrl-C, SIGTERM)
+  kTagEnd = 1,         // rank 0 → all: the job is over
+  kTagBeginRun = 2,    // rank 0 → all: a run starts; bytes: its resolved config (YAML)
+  kTagWork = 3,        // rank 0 → r: episode work; bytes: see ClusterEpisodes
+  kTagOutcomes = 4,    // r → rank 0: the outcomes of that work
+  kTagStudyRun = 10,   // study: rank 0 → r: run this (JSON: args, log)
+  kTagStudyDone = 11,  // study: r → rank 0: JSON {code, seconds}
+  kTagStudyStop = 12,  // study: rank 0 → r: interrupt the run under way (Ctrl-C, SIGTERM)
 };
 
 // What rank 0 knows another rank holds: the ids of the policies it was sent, and those it may now forget.
@@ -77,15 +77,15 @@ using PolicyStore = std::unordered_map<std::uint64_t, std::shared_ptr<const Poli
 
 // Bytes rank 0 sent and received for one run's evaluations (docs/performance.md).
 struct ClusterTraffic {
-  std::uint64_t requests = 0;        // work messages sent
-  std::uint64_t pieces = 0;          // pieces of work in all (every rank's, rank 0's own included)
-  std::uint64_t episodes = 0;        // episodes in those pieces
-  std::uint64_t candidate_bytes = 0; // serialized policies sent
-  std::uint64_t point_bytes = 0;     // points sent
-  std::uint64_t outcome_bytes = 0;   // outcomes received
-  double send_seconds = 0.0;         // encoding and sending the work
-  double local_seconds = 0.0;        // simulating rank 0's own share
-  double wait_seconds = 0.0;         // waiting for and decoding the other ranks' outcomes
+  std::uint64_t requests = 0;         // work messages sent
+  std::uint64_t pieces = 0;           // pieces of work in all (every rank's, rank 0's own included)
+  std::uint64_t episodes = 0;         // episodes in those pieces
+  std::uint64_t candidate_bytes = 0;  // serialized policies sent
+  std::uint64_t point_bytes = 0;      // points sent
+  std::uint64_t outcome_bytes = 0;    // outcomes received
+  double send_seconds = 0.0;          // encoding and sending the work
+  double local_seconds = 0.0;         // simulating rank 0's own share
+  double wait_seconds = 0.0;          // waiting for and decoding the other ranks' outcomes
 };
 
 // Rank 0's episode backend: splits each request's pieces over the ranks (round-robin in widest-first order, rank 0
@@ -123,8 +123,8 @@ int serve_runs(Cluster& cluster, const Registry& registry);
 // id and, unless `ledger` says the rank holds it, its JSON), then the pieces as (policy index, points); and of the
 // outcomes sent back. encode_work records in `ledger` what the rank holds after it; decode_work applies the message
 // to `store`.
-std::string encode_work(std::span<const EpisodeWork> work, PolicyLedger& ledger, std::uint64_t* candidate_bytes = nullptr,
-                        std::uint64_t* point_bytes = nullptr);
+std::string encode_work(std::span<const EpisodeWork> work, PolicyLedger& ledger,
+                        std::uint64_t* candidate_bytes = nullptr, std::uint64_t* point_bytes = nullptr);
 struct DecodedWork {
   std::vector<std::shared_ptr<const Policy>> policies;
   std::vector<std::vector<Point>> points;  // per piece
