@@ -204,7 +204,7 @@ int run_cli(int argc, char** argv, neuroevo::Registry& registry, neuroevo::Clust
     std::signal(SIGINT, SIG_IGN);
     std::signal(SIGTERM, SIG_IGN);
     if (app.got_subcommand("run")) return neuroevo::serve_runs(*cluster, registry);
-    if (app.got_subcommand("study") && study_analyze_opt->count() == 0) return serve_study(*cluster);
+    if (app.got_subcommand("study")) return serve_study(*cluster);  // until rank 0 ends the study, whatever it does
     return 0;  // the other commands are rank 0's alone
   }
   if (app.got_subcommand("list")) return list_command(registry, std::cout);

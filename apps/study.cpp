@@ -177,9 +177,7 @@ int study_command(const Registry& registry, const StudyOptions& options, const s
                                                    std::max<int>(1, static_cast<int>(todo.size()))));
   const int threads = cluster != nullptr ? cluster->threads(0) : std::max(1, cores / jobs);
 
-  if (const auto holder = FolderLock::holder(plan.out))
-    throw UsageError(fmt::format("{} is in use: {} is writing it; wait for it to end, or choose another folder",
-                                 plan.out.string(), *holder));
+  FolderLock::refuse_if_held(plan.out);
   std::filesystem::create_directories(plan.out / "logs");
   const FolderLock lock(plan.out, "neuroevo study");
   write_file_atomic(plan.out / "study.yaml", spec.text);

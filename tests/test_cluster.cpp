@@ -45,40 +45,18 @@ std::vector<neuroevo::Point> test_points(const neuroevo::Task& task, std::size_t
 }
 
 // A backend that does what rank 0 and another rank do together, minus the transport: every piece is encoded,
-// decoded with the registry (policies rebuilt from their JSON), simulated by a second evaluator, and its outcomes
-// encoded and decoded back.
+// decoded with the registry (policies rebuilt from their JSON, or taken from the other side's store), simulated by a
+// second evaluator, and its outcomes encoded and filled back into the pieces.
 class LoopbackBackend final : public neuroevo::EpisodeBackend {
  public:
   explicit LoopbackBackend(const neuroevo::Evaluator& remote) : remote_(remote) {}
   void run(std::span<const neuroevo::EpisodeWork> work, const neuroevo::Evaluator& /*local*/) override {
     ++requests;
     const auto message = neuroevo::encode_work(work, ledger_, &candidate_bytes, &point_bytes);
-    const auto decoded = neuroevo::decode_work(message, neuroevo::test::registry(), store);
-    std::vector<std::vector<neuroevo::Outcome>> outcomes(decoded.points.size());
-    std::vector<neuroevo::EpisodeWork> rebuilt;
-    for (std::size_t i = 0; i < decoded.points.size(); ++i) {
-      outcomes[i].resize(decoded.points[i].size());
-      rebuilt.push_back({decoded.policies[decoded.policy_of[i]].get(), decoded.points[i], outcomes[i], std::nullopt});
-    }
-    remote_.simulate(rebuilt);
-    std::vector<neuroevo::Outcome> all;
-    for (const auto& o : outcomes) all.insert(all.end(), o.begin(), o.end());
-    const auto back = neuroevo::decode_outcomes(neuroevo::encode_outcomes(all));
-    std::size_t at = 0;
-    for (const auto& piece : work)
-      for (auto& o : piece.outcomes) o = back.at(at++);
-    EXPECT_EQ(at, back.size());
+    neuroevo::fill_outcomes(work, neuroevo::simulate_work(message, neuroevo::test::registry(), store, remote_));
   }
   void retain(std::span<const std::uint64_t> live) override {
-    const std::set<std::uint64_t> keep(live.begin(), live.end());
-    for (auto it = ledger_.held.begin(); it != ledger_.held.end();) {
-      if (keep.contains(*it)) {
-        ++it;
-      } else {
-        ledger_.forget.push_back(*it);
-        it = ledger_.held.erase(it);
-      }
-    }
+    ledger_.retain(std::set<std::uint64_t>(live.begin(), live.end()));
   }
   int requests = 0;
   std::uint64_t candidate_bytes = 0;

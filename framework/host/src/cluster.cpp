@@ -185,16 +185,7 @@ void ClusterEpisodes::begin_run(const ResolvedExperiment& config) {
 
 void ClusterEpisodes::retain(std::span<const std::uint64_t> live) {
   const std::set<std::uint64_t> keep(live.begin(), live.end());
-  for (auto& ledger : ledgers_) {
-    for (auto it = ledger.held.begin(); it != ledger.held.end();) {
-      if (keep.contains(*it)) {
-        ++it;
-      } else {
-        ledger.forget.push_back(*it);
-        it = ledger.held.erase(it);
-      }
-    }
-  }
+  for (auto& ledger : ledgers_) ledger.retain(keep);
 }
 
 void ClusterEpisodes::run(std::span<const EpisodeWork> work, const Evaluator& local) {
@@ -239,15 +230,11 @@ void ClusterEpisodes::run(std::span<const EpisodeWork> work, const Evaluator& lo
     const ClusterMessage m = cluster_.receive(r);
     if (m.tag != kTagOutcomes) throw std::runtime_error(fmt::format("rank {} answered with message {}", r, m.tag));
     traffic_.outcome_bytes += m.bytes.size();
-    const auto outcomes = decode_outcomes(m.bytes);
-    std::size_t at = 0;
-    for (const auto& piece : mine) {
-      if (at + piece.outcomes.size() > outcomes.size())
-        throw std::runtime_error(fmt::format("rank {} sent too few outcomes", r));
-      std::copy_n(outcomes.begin() + static_cast<std::ptrdiff_t>(at), piece.outcomes.size(), piece.outcomes.begin());
-      at += piece.outcomes.size();
+    try {
+      fill_outcomes(mine, m.bytes);
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(fmt::format("rank {}: {}", r, e.what()));
     }
-    if (at != outcomes.size()) throw std::runtime_error(fmt::format("rank {} sent too many outcomes", r));
   }
 }
 
@@ -261,6 +248,44 @@ ClusterEpisodes::~ClusterEpisodes() {
   try {
     end();
   } catch (...) {  // NOLINT(bugprone-empty-catch): a destructor must not throw; the job ends anyway
+  }
+}
+
+std::string simulate_work(const std::string& message, const Registry& registry, PolicyStore& store,
+                          const Evaluator& evaluator) {
+  const DecodedWork d = decode_work(message, registry, store);
+  std::vector<std::vector<Outcome>> outcomes(d.points.size());
+  std::vector<EpisodeWork> work;
+  work.reserve(d.points.size());
+  for (std::size_t i = 0; i < d.points.size(); ++i) {
+    outcomes[i].resize(d.points[i].size());
+    work.push_back({d.policies[d.policy_of[i]].get(), d.points[i], outcomes[i], std::nullopt});
+  }
+  evaluator.simulate(work);
+  std::vector<Outcome> all;
+  for (const auto& o : outcomes) all.insert(all.end(), o.begin(), o.end());
+  return encode_outcomes(all);
+}
+
+void fill_outcomes(std::span<const EpisodeWork> work, const std::string& message) {
+  const auto outcomes = decode_outcomes(message);
+  std::size_t at = 0;
+  for (const auto& piece : work) {
+    if (at + piece.outcomes.size() > outcomes.size()) throw std::runtime_error("too few outcomes for the work sent");
+    std::copy_n(outcomes.begin() + static_cast<std::ptrdiff_t>(at), piece.outcomes.size(), piece.outcomes.begin());
+    at += piece.outcomes.size();
+  }
+  if (at != outcomes.size()) throw std::runtime_error("more outcomes than the work sent");
+}
+
+void PolicyLedger::retain(const std::set<std::uint64_t>& live) {
+  for (auto it = held.begin(); it != held.end();) {
+    if (live.contains(*it)) {
+      ++it;
+    } else {
+      forget.push_back(*it);
+      it = held.erase(it);
+    }
   }
 }
 
@@ -285,22 +310,10 @@ int serve_runs(Cluster& cluster, const Registry& registry) {
         evaluator = std::make_unique<Evaluator>(*task, cluster.threads(settings.threads), settings.batch_width);
         break;
       }
-      case kTagWork: {
+      case kTagWork:
         if (!evaluator) throw std::runtime_error("work arrived before its run began");
-        const DecodedWork d = decode_work(m.bytes, registry, store);
-        std::vector<std::vector<Outcome>> outcomes(d.points.size());
-        std::vector<EpisodeWork> work;
-        work.reserve(d.points.size());
-        for (std::size_t i = 0; i < d.points.size(); ++i) {
-          outcomes[i].resize(d.points[i].size());
-          work.push_back({d.policies[d.policy_of[i]].get(), d.points[i], outcomes[i], std::nullopt});
-        }
-        evaluator->simulate(work);
-        std::vector<Outcome> all;
-        for (const auto& o : outcomes) all.insert(all.end(), o.begin(), o.end());
-        cluster.send(0, kTagOutcomes, encode_outcomes(all));
+        cluster.send(0, kTagOutcomes, simulate_work(m.bytes, registry, store, *evaluator));
         break;
-      }
       default:
         throw std::runtime_error(fmt::format("unexpected message {} from rank {}", m.tag, m.source));
     }

@@ -109,6 +109,12 @@ std::optional<std::string> FolderLock::holder(const std::filesystem::path& dir) 
   return who;
 }
 
+void FolderLock::refuse_if_held(const std::filesystem::path& dir) {
+  if (const auto who = holder(dir))
+    throw UsageError(fmt::format("{} is in use: {} is writing it; wait for it to end, or choose another folder",
+                                 dir.string(), *who));
+}
+
 FolderLock::FolderLock(const std::filesystem::path& dir, const std::string& what) : file_(dir / kFolderLockName) {
   for (;;) {
     fd_ = ::open(file_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
@@ -119,9 +125,9 @@ FolderLock::FolderLock(const std::filesystem::path& dir, const std::string& what
       fd_ = -1;
       if (error != EWOULDBLOCK)
         throw std::runtime_error(fmt::format("cannot lock {}: {}", file_.string(), errno_text(error)));
-      const auto who = holder(dir);
-      throw UsageError(fmt::format("{} is in use: {} is writing it; wait for it to end, or choose another folder",
-                                   dir.string(), who.value_or("another process")));
+      refuse_if_held(dir);
+      throw UsageError(
+          fmt::format("{} is in use by another process; wait for it to end, or choose another folder", dir.string()));
     }
     // The holder before us may have removed the file between our open and our lock: then we hold a lock on a file
     // nobody else can find, and must lock the one that is there now.

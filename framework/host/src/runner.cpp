@@ -435,9 +435,7 @@ ExperimentPlan plan_experiment(const RunOptions& options, const Registry& regist
       throw UsageError(fmt::format("experiment.test_every: task '{}' has no test set to judge the champion on",
                                    plan.config.task_name));
   }
-  if (const auto holder = FolderLock::holder(plan.out))
-    throw UsageError(fmt::format("{} is in use: {} is writing it; wait for it to end, or choose another folder",
-                                 plan.out.string(), *holder));
+  FolderLock::refuse_if_held(plan.out);
   if (!resuming && folder_has_files(plan.out))
     throw UsageError(
         fmt::format("output folder {} already holds files: choose another with --out, or continue that "

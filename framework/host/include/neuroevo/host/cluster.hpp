@@ -71,6 +71,8 @@ enum ClusterTag : int {
 struct PolicyLedger {
   std::set<std::uint64_t> held;
   std::vector<std::uint64_t> forget;
+  // Moves every held id not in `live` to `forget` (sent with the next work message).
+  void retain(const std::set<std::uint64_t>& live);
 };
 // The policies a rank keeps by id.
 using PolicyStore = std::unordered_map<std::uint64_t, std::shared_ptr<const Policy>>;
@@ -133,5 +135,11 @@ struct DecodedWork {
 DecodedWork decode_work(const std::string& bytes, const Registry& registry, PolicyStore& store);
 std::string encode_outcomes(std::span<const Outcome> outcomes);
 std::vector<Outcome> decode_outcomes(const std::string& bytes);
+
+// What a rank does with a work message: decode it into `store`, simulate it on `evaluator`, encode the outcomes.
+std::string simulate_work(const std::string& message, const Registry& registry, PolicyStore& store,
+                          const Evaluator& evaluator);
+// What rank 0 does with the answer: the outcomes, in order, into the pieces it sent (runtime_error on a mismatch).
+void fill_outcomes(std::span<const EpisodeWork> work, const std::string& message);
 
 }  // namespace neuroevo

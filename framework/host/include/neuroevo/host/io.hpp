@@ -35,6 +35,8 @@ class FolderLock {
   FolderLock& operator=(const FolderLock&) = delete;
   // Who holds the lock of `dir`, if a live process does.
   static std::optional<std::string> holder(const std::filesystem::path& dir);
+  // Throws the UsageError a second claim gets when a live process holds `dir` (before anything is written there).
+  static void refuse_if_held(const std::filesystem::path& dir);
 
  private:
   std::filesystem::path file_;
