@@ -153,7 +153,12 @@ int study_command(const Registry& registry, const StudyOptions& options, const s
     Cluster* cluster;
     ~EndCluster() {
       if (cluster == nullptr) return;
-      for (int r = 1; r < cluster->size(); ++r) cluster->send(r, kTagEnd, {});
+      try {
+        for (int r = 1; r < cluster->size(); ++r) cluster->send(r, kTagEnd, {});
+      } catch (const std::exception& e) {  // a destructor must not throw: the job cannot end cleanly, so end it
+        fmt::print(stderr, "neuroevo: failed: cannot tell the other ranks the study is over: {}\n", e.what());
+        cluster->abort(1);
+      }
     }
   } const end_cluster{cluster};
   if (options.analyze) {
