@@ -205,7 +205,7 @@ int run_cli(int argc, char** argv, neuroevo::Registry& registry, neuroevo::Clust
     std::signal(SIGTERM, SIG_IGN);
     if (app.got_subcommand("run")) return neuroevo::serve_runs(*cluster, registry);
     if (app.got_subcommand("study")) return serve_study(*cluster);  // until rank 0 ends the study, whatever it does
-    return 0;  // the other commands are rank 0's alone
+    return 0;                                                       // the other commands are rank 0's alone
   }
   if (app.got_subcommand("list")) return list_command(registry, std::cout);
   if (app.got_subcommand("describe")) return describe_command(registry, describe_name, std::cout);

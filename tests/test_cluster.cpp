@@ -68,14 +68,6 @@ class LoopbackBackend final : public neuroevo::EpisodeBackend {
   neuroevo::PolicyLedger ledger_;
 };
 
-std::size_t count_rows(const std::filesystem::path& file) {
-  std::istringstream in(slurp(file));
-  std::size_t n = 0;
-  std::string line;
-  while (std::getline(in, line)) ++n;
-  return n == 0 ? 0 : n - 1;
-}
-
 std::vector<std::string> leftovers(const std::filesystem::path& dir) {
   std::vector<std::string> found;
   for (const auto& e : std::filesystem::directory_iterator(dir))
@@ -251,8 +243,9 @@ TEST(FolderLock, ARunRefusesAFolderAnotherLiveRunIsWriting) {
   const auto out = dir / "busy";
   neuroevo::test::BackgroundCli busy(
       {"run", cfg.string(), "--out", out.string(), "--quiet", "--set", "algorithm.generations=100000"});
-  ASSERT_TRUE(neuroevo::test::BackgroundCli::wait_until(
-      [&] { return std::filesystem::exists(out / "generations.csv") && count_rows(out / "generations.csv") >= 1; }));
+  ASSERT_TRUE(neuroevo::test::BackgroundCli::wait_until([&] {
+    return std::filesystem::exists(out / "generations.csv") && neuroevo::test::csv_rows(out / "generations.csv") >= 1;
+  }));
   for (const auto& args : std::vector<std::vector<std::string>>{{"run", "--resume", out.string(), "--quiet"},
                                                                 {"run", cfg.string(), "--out", out.string()}}) {
     const auto r = run_cli(args);
@@ -282,15 +275,16 @@ TEST(Runner, SigtermCheckpointsLikeCtrlCAndTheResumedRunMatches) {
   std::vector<std::string> args{"run", cfg.string(), "--out", part.string()};
   args.insert(args.end(), sets.begin(), sets.end());
   neuroevo::test::BackgroundCli run(args);
-  ASSERT_TRUE(neuroevo::test::BackgroundCli::wait_until(
-      [&] { return std::filesystem::exists(part / "generations.csv") && count_rows(part / "generations.csv") >= 2; }));
+  ASSERT_TRUE(neuroevo::test::BackgroundCli::wait_until([&] {
+    return std::filesystem::exists(part / "generations.csv") && neuroevo::test::csv_rows(part / "generations.csv") >= 2;
+  }));
   run.signal(SIGTERM);
   ASSERT_EQ(run.wait(), 130);
   EXPECT_FALSE(std::filesystem::exists(part / "summary.json"));
   const int stopped_at = read_json_file(part / "checkpoint.json").at("generation").get<int>();
   EXPECT_GT(stopped_at, 0);
   EXPECT_LT(stopped_at, 300);
-  EXPECT_EQ(count_rows(part / "generations.csv"), static_cast<std::size_t>(stopped_at));
+  EXPECT_EQ(neuroevo::test::csv_rows(part / "generations.csv"), static_cast<std::size_t>(stopped_at));
   ASSERT_EQ(run_cli({"run", "--resume", part.string(), "--quiet"}).exit_code, 0);
   EXPECT_EQ(neuroevo::test::comparable_summary(dir / "full"), neuroevo::test::comparable_summary(part));
   EXPECT_EQ(slurp(dir / "full" / "champion.json"), slurp(part / "champion.json"));

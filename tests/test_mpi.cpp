@@ -101,14 +101,6 @@ void expect_same_run(const std::filesystem::path& a, const std::filesystem::path
     EXPECT_EQ(slurp(a / f), slurp(b / f)) << b / f;
 }
 
-std::size_t rows(const std::filesystem::path& file) {
-  std::istringstream in(slurp(file));
-  std::size_t n = 0;
-  std::string line;
-  while (std::getline(in, line)) ++n;
-  return n == 0 ? 0 : n - 1;
-}
-
 // The pid of the process holding an output folder's lock (rank 0 of an MPI job).
 int holder_pid(const std::filesystem::path& dir) {
   const auto who = neuroevo::FolderLock::holder(dir);
@@ -177,8 +169,8 @@ TEST(Mpi, SigtermToRankZeroCheckpointsAndEndsEveryRank) {
   args.insert(args.end(), sets.begin(), sets.end());
   neuroevo::test::BackgroundCli job(args, mpirun_prefix(2));
   ASSERT_TRUE(neuroevo::test::BackgroundCli::wait_until([&] {
-    return std::filesystem::exists(part / "generations.csv") && rows(part / "generations.csv") >= 2 &&
-           holder_pid(part) > 0;
+    return std::filesystem::exists(part / "generations.csv") &&
+           neuroevo::test::csv_rows(part / "generations.csv") >= 2 && holder_pid(part) > 0;
   }));
   // What a scheduler does to the job's processes: rank 0 finishes its generation, checkpoints, tells rank 1.
   ASSERT_EQ(kill(holder_pid(part), SIGTERM), 0);

@@ -40,6 +40,14 @@ std::string slurp(const std::filesystem::path& file) {
   return ss.str();
 }
 
+std::size_t csv_rows(const std::filesystem::path& file) {
+  std::istringstream in(slurp(file));
+  std::size_t n = 0;
+  std::string line;
+  while (std::getline(in, line)) ++n;
+  return n == 0 ? 0 : n - 1;
+}
+
 nlohmann::json read_json_file(const std::filesystem::path& file) {
   return nlohmann::json::parse(slurp(file));
 }
