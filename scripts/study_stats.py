@@ -125,6 +125,22 @@ def pairwise(groups: dict) -> list[dict]:
     return out
 
 
+def paired(x: dict, y: dict) -> dict:
+    """Two arms run on the same seeds (x and y map seed to value): the Wilcoxon signed-rank test on the per-seed
+    differences y - x (seeds with no difference dropped first, so scipy's exact distribution applies to small
+    samples), with the counts of seeds where y is higher, lower
+    and equal, and the mean difference. Seeds found in only one arm are left out."""
+    seeds = sorted(k for k in x if k in y and x[k] is not None and y[k] is not None)
+    d = np.asarray([float(y[k]) - float(x[k]) for k in seeds], dtype=float)
+    out = {"n": int(d.size), "higher": int((d > 0).sum()), "lower": int((d < 0).sum()), "equal": int((d == 0).sum()),
+           "mean_difference": float(d.mean()) if d.size else None}
+    if not np.any(d != 0):
+        return out | {"test": None, "p": None, "significant": False, "reason": "no seed differs"}
+    r = stats.wilcoxon(d[d != 0])
+    return out | {"test": "Wilcoxon signed-rank", "statistic": float(r.statistic), "p": float(r.pvalue),
+                  "significant": bool(r.pvalue < ALPHA)}
+
+
 def sentence(measure: str, c: dict, labels: dict, lower_is_better: bool) -> str:
     """What one comparison says, in words."""
     a, b = labels.get(c["a"], c["a"]), labels.get(c["b"], c["b"])

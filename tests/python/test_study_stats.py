@@ -95,5 +95,23 @@ class Pairwise(unittest.TestCase):
         self.assertIn("SBB is better", text)
 
 
+class Paired(unittest.TestCase):
+    def test_signed_rank_on_seeds_both_arms_ran(self):
+        x = {1: 10, 2: 20, 3: 30, 4: 40, 5: 50, 6: 60, 7: 70}
+        y = {1: 11, 2: 22, 3: 33, 4: 44, 5: 55, 6: 66, 7: 70, 8: 1000}  # seed 8 has no partner, seed 7 ties
+        r = st.paired(x, y)
+        self.assertEqual((r["n"], r["higher"], r["lower"], r["equal"]), (7, 6, 0, 1))
+        self.assertAlmostEqual(r["mean_difference"], 21 / 7)
+        # six positive differences, the tie dropped: W = 0 and the exact two-sided p = 2 / 2^6
+        self.assertEqual(r["statistic"], 0.0)
+        self.assertAlmostEqual(r["p"], 2 / 64)
+        self.assertTrue(r["significant"])
+
+    def test_identical_arms_have_no_test(self):
+        r = st.paired({1: 3, 2: 4}, {1: 3, 2: 4})
+        self.assertIsNone(r["test"])
+        self.assertEqual(r["equal"], 2)
+
+
 if __name__ == "__main__":
     unittest.main()
