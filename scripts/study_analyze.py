@@ -170,10 +170,11 @@ def learning_curves(study_dir, spec, rows, labels, figures, made):
     save(fig, figures, "learning_curves", made)
 
 
-def test_start_rates(study_dir, rows, labels, figures, made):
-    """Fig. 5: per test start, the share of runs whose champion solves it (and the mean share of each population)."""
-    champion, population, x_name = {}, {}, "test start"
-    for arm in labels:
+def per_start_tables(study_dir, rows, arms) -> dict:
+    """Per test start and arm: the share of runs whose champion solves it and the mean share of the final
+    populations solving it, with the start's coordinate and whether it counts (is non-trivial)."""
+    out = {"x_name": "test start", "xs": None, "counted": None, "champion": {}, "population": {}}
+    for arm in arms:
         solved, shares = [], []
         for r in rows:
             if r["arm"] != arm:
@@ -181,20 +182,47 @@ def test_start_rates(study_dir, rows, labels, figures, made):
             d = run_dir(study_dir, r)
             if (d / "champion_test.csv").exists():
                 table = read_csv(d / "champion_test.csv")
-                x_name = list(table[0])[0]
+                out["x_name"] = list(table[0])[0]
                 solved.append([t["solved"] for t in table])
-                xs = [t[x_name] for t in table]
+                out["xs"] = [t[out["x_name"]] for t in table]
+                if "trivial" in table[0]:
+                    out["counted"] = [t["trivial"] != 1.0 for t in table]
             if (d / "population_test.csv").exists() and r.get("test_population_size"):
                 table = read_csv(d / "population_test.csv")
                 shares.append([t["solved_by"] / r["test_population_size"] for t in table])
         if solved:
-            champion[arm] = (xs, np.mean(np.array(solved), axis=0))
+            out["champion"][arm] = np.mean(np.array(solved), axis=0)
         if shares:
-            population[arm] = np.mean(np.array(shares), axis=0)
+            out["population"][arm] = np.mean(np.array(shares), axis=0)
+    return out
+
+
+def per_start_statistics(tables: dict, labels: dict) -> dict:
+    """The paper's Fig. 6 statistic: the sample is the counted test starts, the value of each the percentage of
+    individuals (final hosts / genomes over every run of the arm) solving it; the same tests as per run."""
+    out = {}
+    counted = tables["counted"]
+    for reading, per_arm in (("population", tables["population"]), ("champion", tables["champion"])):
+        if len(per_arm) < 2:
+            continue
+        groups = {arm: [100 * float(v) for v, c in zip(rate, counted or [True] * len(rate)) if c]
+                  for arm, rate in per_arm.items()}
+        entry = {"starts": len(next(iter(groups.values()))),
+                 "per_arm": {arm: st.describe(v) | {"mean_ci95": st.mean_ci(v)} for arm, v in groups.items()},
+                 "omnibus": st.omnibus(groups), "pairwise": st.pairwise(groups)}
+        entry["sentences"] = [st.sentence(f"{reading} share per test start", c, labels, False)
+                              for c in entry["pairwise"]]
+        out[reading] = entry
+    return out
+
+
+def test_start_rates(tables, labels, figures, made):
+    """Fig. 5: per test start, the share of runs whose champion solves it (and the mean share of each population)."""
+    champion, population, x_name, xs = tables["champion"], tables["population"], tables["x_name"], tables["xs"]
     if not champion:
         return
     fig, axes = plt.subplots(1, 2 if population else 1, figsize=(12 if population else 6, 4), squeeze=False)
-    for arm, (xs, rate) in champion.items():
+    for arm, rate in champion.items():
         axes[0][0].plot(xs, rate, label=labels[arm])
         if arm in population:
             axes[0][1].plot(xs, population[arm], label=labels[arm])
@@ -301,7 +329,9 @@ def analyze(study_dir: Path) -> dict:
             ax.set_title(name)
         save(fig, figures, "generalization", made)
     learning_curves(study_dir, spec, rows, labels, figures, made)
-    test_start_rates(study_dir, rows, labels, figures, made)
+    tables = per_start_tables(study_dir, rows, arms)
+    test_start_rates(tables, labels, figures, made)
+    result["per_test_start"] = per_start_statistics(tables, labels)
     # The best run of each arm: the best value of the first measure (ties, and runs without one: the higher champion
     # fitness); its champion drawn (the paper's Fig. 3 for SBB's policy trees).
     sign = 1 if first in lower else -1
@@ -366,6 +396,25 @@ def write_report(study_dir, spec, result, labels, measures):
         for arm in labels:
             L.append(f"| {labels[arm]} | " + " | ".join(
                 f"{fmt(result['measures'][g]['per_arm'][arm]['mean'])} %" for g, _ in gen) + " |")
+    for reading, e in result.get("per_test_start", {}).items():
+        what = "the mean share of the final populations" if reading == "population" else "the share of runs' champions"
+        paper = (" This is the paper's Fig. 6 statistic ('average solution rates per point'): its mean over the starts "
+                 "equals the per-run population mean reading, but the tests see the starts, not the runs."
+                 if reading == "population" else "")
+        L += ["", f"## Per test start: {what} solving it (%)", "",
+              f"The sample is the {e['starts']} counted test starts, not the runs.{paper}", "",
+              "| arm | starts | mean (95 % CI) | sd | median | IQR | min – max | Shapiro–Wilk p |",
+              "|---|---:|---|---:|---:|---:|---|---:|"]
+        for arm, d in e["per_arm"].items():
+            lo, hi = d["mean_ci95"]
+            ci = f" ({fmt(lo)} – {fmt(hi)})" if lo is not None else ""
+            L.append(f"| {labels[arm]} | {d['n']} | {fmt(d['mean'])}{ci} | {fmt(d['sd'])} | {fmt(d['median'])} | "
+                     f"{fmt(d['iqr'])} | {fmt(d['min'])} – {fmt(d['max'])} | {fmt(d['shapiro_p'])} |")
+        o = e["omnibus"]
+        L += ["", f"Omnibus: {o['test']}, statistic {fmt(o['statistic'])}, p = {fmt(o['p'])}"
+                  f" ({'significant' if o['significant'] else 'not significant'} at 0.05)." if o["test"] else
+              f"Omnibus: no test ({o['reason']}).", ""]
+        L += [f"- {s}" for s in e["sentences"]]
     if result["paper"]:
         L += ["", "## Against the paper", "",
               "| arm | measure | paper | ours: mean (95 % CI) | paper's value inside? |", "|---|---|---:|---|---|"]

@@ -135,9 +135,20 @@ TEST(Study, InterruptedAndContinuedEqualsUninterrupted) {
   EXPECT_EQ(stats.at("arms").at("sbb").at("runs"), 3);
   EXPECT_EQ(stats.at("measures").at("test_champion_solved").at("per_arm").at("neat").at("n"), 3);
   EXPECT_EQ(stats.at("measures").at("test_champion_solved").at("pairwise").size(), 1u);
+  // The paper's Fig. 6 statistic: per counted test start, the share of the final populations solving it. Its mean
+  // over the starts is the per-run population mean reading's mean over the runs (every run counts the same starts).
+  const auto& per_start = stats.at("per_test_start").at("population");
+  EXPECT_EQ(per_start.at("starts"), std::stoi(column(rows, 1, "test_counted")));
+  for (const char* arm : {"sbb", "neat"})
+    EXPECT_NEAR(per_start.at("per_arm").at(arm).at("mean").get<double>(),
+                stats.at("measures").at("test_population_mean_solved").at("per_arm").at(arm).at("mean").get<double>(),
+                1e-9)
+        << arm;
   const auto report = slurp(full / "report.md");
   EXPECT_NE(report.find("## Generalization, three readings"), std::string::npos);
   EXPECT_NE(report.find("## Against the paper"), std::string::npos);
+  EXPECT_NE(report.find("## Per test start: the mean share of the final populations solving it (%)"),
+            std::string::npos);
 
   // The same study, stopped by a real SIGINT once its first run is done, then continued.
   const auto part = s.dir / "part";
