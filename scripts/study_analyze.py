@@ -356,6 +356,22 @@ def analyze(study_dir: Path) -> dict:
     return result
 
 
+def tests_section(e: dict, labels: dict, sample: str) -> list[str]:
+    """One measure's table per arm (n is the sample: runs or test starts), its omnibus test and its sentences."""
+    L = [f"| arm | {sample} | mean (95 % CI) | sd | median | IQR | min – max | Shapiro–Wilk p |",
+         "|---|---:|---|---:|---:|---:|---|---:|"]
+    for arm, d in e["per_arm"].items():
+        lo, hi = d["mean_ci95"]
+        ci = f" ({fmt(lo)} – {fmt(hi)})" if lo is not None else ""
+        L.append(f"| {labels[arm]} | {d['n']} | {fmt(d['mean'])}{ci} | {fmt(d['sd'])} | {fmt(d['median'])} | "
+                 f"{fmt(d['iqr'])} | {fmt(d['min'])} – {fmt(d['max'])} | {fmt(d['shapiro_p'])} |")
+    o = e["omnibus"]
+    L += ["", f"Omnibus: {o['test']}, statistic {fmt(o['statistic'])}, p = {fmt(o['p'])}"
+              f" ({'significant' if o['significant'] else 'not significant'} at 0.05)." if o["test"] else
+          f"Omnibus: no test ({o['reason']}).", ""]
+    return L + [f"- {s}" for s in e["sentences"]]
+
+
 def write_report(study_dir, spec, result, labels, measures):
     L = [f"# Study {spec['name']}", "",
          f"Made by `neuroevo study {spec['file']}`, redrawn by `neuroevo study --analyze {study_dir}`; "
@@ -374,19 +390,7 @@ def write_report(study_dir, spec, result, labels, measures):
     for m in measures:
         e = result["measures"][m]
         unit = " (% of counted test starts)" if e["percent_of_counted_test_starts"] else ""
-        L += ["", f"## {m}{unit}", "",
-              "| arm | n | mean (95 % CI) | sd | median | IQR | min – max | Shapiro–Wilk p |",
-              "|---|---:|---|---:|---:|---:|---|---:|"]
-        for arm, d in e["per_arm"].items():
-            lo, hi = d["mean_ci95"]
-            ci = f" ({fmt(lo)} – {fmt(hi)})" if lo is not None else ""
-            L.append(f"| {labels[arm]} | {d['n']} | {fmt(d['mean'])}{ci} | {fmt(d['sd'])} | {fmt(d['median'])} | "
-                     f"{fmt(d['iqr'])} | {fmt(d['min'])} – {fmt(d['max'])} | {fmt(d['shapiro_p'])} |")
-        o = e["omnibus"]
-        L += ["", f"Omnibus: {o['test']}, statistic {fmt(o['statistic'])}, p = {fmt(o['p'])}"
-                  f" ({'significant' if o['significant'] else 'not significant'} at 0.05)." if o["test"] else
-              f"Omnibus: no test ({o['reason']}).", ""]
-        L += [f"- {s}" for s in e["sentences"]]
+        L += ["", f"## {m}{unit}", ""] + tests_section(e, labels, "n")
     gen = [(g, n) for g, n in GENERALIZATION if g in result["measures"]]
     if gen:
         L += ["", "## Generalization, three readings", "",
@@ -402,19 +406,8 @@ def write_report(study_dir, spec, result, labels, measures):
                  "equals the per-run population mean reading, but the tests see the starts, not the runs."
                  if reading == "population" else "")
         L += ["", f"## Per test start: {what} solving it (%)", "",
-              f"The sample is the {e['starts']} counted test starts, not the runs.{paper}", "",
-              "| arm | starts | mean (95 % CI) | sd | median | IQR | min – max | Shapiro–Wilk p |",
-              "|---|---:|---|---:|---:|---:|---|---:|"]
-        for arm, d in e["per_arm"].items():
-            lo, hi = d["mean_ci95"]
-            ci = f" ({fmt(lo)} – {fmt(hi)})" if lo is not None else ""
-            L.append(f"| {labels[arm]} | {d['n']} | {fmt(d['mean'])}{ci} | {fmt(d['sd'])} | {fmt(d['median'])} | "
-                     f"{fmt(d['iqr'])} | {fmt(d['min'])} – {fmt(d['max'])} | {fmt(d['shapiro_p'])} |")
-        o = e["omnibus"]
-        L += ["", f"Omnibus: {o['test']}, statistic {fmt(o['statistic'])}, p = {fmt(o['p'])}"
-                  f" ({'significant' if o['significant'] else 'not significant'} at 0.05)." if o["test"] else
-              f"Omnibus: no test ({o['reason']}).", ""]
-        L += [f"- {s}" for s in e["sentences"]]
+              f"The sample is the {e['starts']} counted test starts, not the runs.{paper}", ""] + tests_section(
+            e, labels, "starts")
     if result["paper"]:
         L += ["", "## Against the paper", "",
               "| arm | measure | paper | ours: mean (95 % CI) | paper's value inside? |", "|---|---|---:|---|---|"]
