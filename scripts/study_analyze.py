@@ -320,18 +320,27 @@ def analyze(study_dir: Path) -> dict:
             ax.set_title("runs without a value: " + ", ".join(f"{labels[a]} {n}" for a, n in unsolved.items()),
                          fontsize=9)
         save(fig, figures, m, made)
+    tables = per_start_tables(study_dir, rows, arms)
+    result["per_test_start"] = per_start_statistics(tables, labels)
     gen = [(g, name) for g, name in GENERALIZATION if g in result["measures"]]
     if gen:
-        fig, axes = plt.subplots(1, len(gen), figsize=(5 * len(gen), 4), squeeze=False)
+        per_start = result["per_test_start"].get("population")
+        panels = len(gen) + (1 if per_start else 0)
+        fig, axes = plt.subplots(1, panels, figsize=(5 * panels, 4), squeeze=False)
         for ax, (g, name) in zip(axes[0], gen):
             distribution_figure(ax, {a: values(rows, a, g, as_percent(rows, g)) for a in arms}, labels, pct_label,
                                 paper={a: paper.get(a, {}).get("generalization") for a in arms})
-            ax.set_title(name)
+            ax.set_title(f"per run: {name}")
+        if per_start:  # the paper's Fig. 6: one value per counted test start
+            counted = tables["counted"] or [True] * len(tables["xs"])
+            distribution_figure(axes[0][-1], {a: [100 * float(v) for v, c in zip(tables["population"][a], counted) if c]
+                                              for a in tables["population"]}, labels,
+                                "% of final hosts / genomes solving the start",
+                                paper={a: paper.get(a, {}).get("generalization") for a in arms})
+            axes[0][-1].set_title("per test start: population share (Fig. 6)")
         save(fig, figures, "generalization", made)
     learning_curves(study_dir, spec, rows, labels, figures, made)
-    tables = per_start_tables(study_dir, rows, arms)
     test_start_rates(tables, labels, figures, made)
-    result["per_test_start"] = per_start_statistics(tables, labels)
     # The best run of each arm: the best value of the first measure (ties, and runs without one: the higher champion
     # fitness); its champion drawn (the paper's Fig. 3 for SBB's policy trees).
     sign = 1 if first in lower else -1
