@@ -172,8 +172,9 @@ def learning_curves(study_dir, spec, rows, labels, figures, made):
 
 def per_start_tables(study_dir, rows, arms) -> dict:
     """Per test start and arm: the share of runs whose champion solves it and the mean share of the final
-    populations solving it, with the start's coordinate and whether it counts (is non-trivial)."""
-    out = {"x_name": "test start", "xs": None, "counted": None, "champion": {}, "population": {}}
+    populations solving it, with the starts' first coordinate and whether each counts (is non-trivial). Arms may
+    have different test sets (xs and counted are per arm)."""
+    out = {"x_name": "test start", "xs": {}, "counted": {}, "champion": {}, "population": {}}
     for arm in arms:
         solved, shares = [], []
         for r in rows:
@@ -184,9 +185,8 @@ def per_start_tables(study_dir, rows, arms) -> dict:
                 table = read_csv(d / "champion_test.csv")
                 out["x_name"] = list(table[0])[0]
                 solved.append([t["solved"] for t in table])
-                out["xs"] = [t[out["x_name"]] for t in table]
-                if "trivial" in table[0]:
-                    out["counted"] = [t["trivial"] != 1.0 for t in table]
+                out["xs"][arm] = [t[out["x_name"]] for t in table]
+                out["counted"][arm] = [t.get("trivial") != 1.0 for t in table]
             if (d / "population_test.csv").exists() and r.get("test_population_size"):
                 table = read_csv(d / "population_test.csv")
                 shares.append([t["solved_by"] / r["test_population_size"] for t in table])
@@ -197,16 +197,23 @@ def per_start_tables(study_dir, rows, arms) -> dict:
     return out
 
 
+def per_start_values(tables: dict, arm: str, rate) -> list[float]:
+    """An arm's per-start shares, in %, over its counted test starts."""
+    return [100 * float(v) for v, c in zip(rate, tables["counted"][arm]) if c]
+
+
 def per_start_statistics(tables: dict, labels: dict) -> dict:
     """The paper's Fig. 6 statistic: the sample is the counted test starts, the value of each the percentage of
-    individuals (final hosts / genomes over every run of the arm) solving it; the same tests as per run."""
+    individuals (final hosts / genomes over every run of the arm) solving it; the same tests as per run. Only
+    where every arm has the same test starts."""
     out = {}
-    counted = tables["counted"]
+    xs = list(tables["xs"].values())
+    if not xs or any(x != xs[0] for x in xs):
+        return out
     for reading, per_arm in (("population", tables["population"]), ("champion", tables["champion"])):
         if len(per_arm) < 2:
             continue
-        groups = {arm: [100 * float(v) for v, c in zip(rate, counted or [True] * len(rate)) if c]
-                  for arm, rate in per_arm.items()}
+        groups = {arm: per_start_values(tables, arm, rate) for arm, rate in per_arm.items()}
         entry = {"starts": len(next(iter(groups.values()))),
                  "per_arm": {arm: st.describe(v) | {"mean_ci95": st.mean_ci(v)} for arm, v in groups.items()},
                  "omnibus": st.omnibus(groups), "pairwise": st.pairwise(groups)}
@@ -223,9 +230,9 @@ def test_start_rates(tables, labels, figures, made):
         return
     fig, axes = plt.subplots(1, 2 if population else 1, figsize=(12 if population else 6, 4), squeeze=False)
     for arm, rate in champion.items():
-        axes[0][0].plot(xs, rate, label=labels[arm])
+        axes[0][0].plot(xs[arm], rate, label=labels[arm])
         if arm in population:
-            axes[0][1].plot(xs, population[arm], label=labels[arm])
+            axes[0][1].plot(xs[arm], population[arm], label=labels[arm])
     axes[0][0].set_title("runs whose champion solves the start")
     axes[0][0].set_xlabel(x_name)
     axes[0][0].set_ylabel("share of runs")
@@ -332,9 +339,8 @@ def analyze(study_dir: Path) -> dict:
                                 paper={a: paper.get(a, {}).get("generalization") for a in arms})
             ax.set_title(f"per run: {name}")
         if per_start:  # the paper's Fig. 6: one value per counted test start
-            counted = tables["counted"] or [True] * len(tables["xs"])
-            distribution_figure(axes[0][-1], {a: [100 * float(v) for v, c in zip(tables["population"][a], counted) if c]
-                                              for a in tables["population"]}, labels,
+            distribution_figure(axes[0][-1], {a: per_start_values(tables, a, rate)
+                                              for a, rate in tables["population"].items()}, labels,
                                 "% of final hosts / genomes solving the start",
                                 paper={a: paper.get(a, {}).get("generalization") for a in arms})
             axes[0][-1].set_title("per test start: population share (Fig. 6)")
