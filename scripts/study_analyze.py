@@ -84,6 +84,11 @@ def values(rows, arm, measure, percent):
     return out
 
 
+def by_seed(rows, arm, measure) -> dict:
+    """An arm's values of a measure keyed by seed, in runs.csv's own unit (runs without a value left out)."""
+    return {int(r["seed"]): r[measure] for r in rows if r["arm"] == arm and isinstance(r.get(measure), float)}
+
+
 def fmt(x, digits=3):
     if x is None or (isinstance(x, float) and math.isnan(x)):
         return "–"
@@ -290,6 +295,13 @@ def analyze(study_dir: Path) -> dict:
         entry["sentences"] = [st.sentence(m, c, labels, m in lower) for c in entry["pairwise"]]
         result["measures"][m] = entry
 
+    # Arms run on the same seeds where one builds on the other (SBB 1 on SBB 0): seed by seed, B - A.
+    result["paired"] = []
+    for a, b in analysis.get("paired", []):
+        for m in measures:
+            result["paired"].append({"a": a, "b": b, "measure": m} | st.paired(by_seed(rows, a, m),
+                                                                              by_seed(rows, b, m)))
+
     # The paper's figures against ours: is each inside our 95 % interval of the mean?
     comparisons = []
     for arm, figs in paper.items():
@@ -423,6 +435,16 @@ def write_report(study_dir, spec, result, labels, measures):
         L += ["", f"## Per test start: {what} solving it (%)", "",
               f"The sample is the {e['starts']} counted test starts, not the runs.{paper}", ""] + tests_section(
             e, labels, "starts")
+    if result.get("paired"):
+        L += ["", "## Paired by seed", "",
+              "Arm B against arm A on the seeds both ran: the Wilcoxon signed-rank test on the differences B − A "
+              "(seeds with no difference left out), in runs.csv's unit (test starts, for the test counts).", "",
+              "| A | B | measure | seeds | B higher / lower / equal | mean difference | Wilcoxon p |",
+              "|---|---|---|---:|---|---:|---:|"]
+        for c in (c for c in result["paired"] if c["n"]):
+            verdict = " (significant at 0.05)" if c["significant"] else ""
+            L.append(f"| {labels[c['a']]} | {labels[c['b']]} | {c['measure']} | {c['n']} | {c['higher']} / "
+                     f"{c['lower']} / {c['equal']} | {fmt(c['mean_difference'])} | {fmt(c['p'])}{verdict} |")
     if result["paper"]:
         L += ["", "## Against the paper", "",
               "| arm | measure | paper | ours: mean (95 % CI) | paper's value inside? |", "|---|---|---:|---|---|"]

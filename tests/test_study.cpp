@@ -58,6 +58,7 @@ analysis:
   measures: [swing_up_steps, test_champion_solved, test_population_mean_solved]
   lower_is_better: [swing_up_steps]
   reference: 82
+  paired: [[sbb, neat]]
   paper:
     sbb: {generalization: 5.0}
 )";
@@ -144,6 +145,22 @@ TEST(Study, InterruptedAndContinuedEqualsUninterrupted) {
                 stats.at("measures").at("test_population_mean_solved").at("per_arm").at(arm).at("mean").get<double>(),
                 1e-9)
         << arm;
+  // Seed by seed (analysis.paired): NEAT against SBB on the three seeds, as runs.csv has them.
+  const auto& paired = stats.at("paired");
+  ASSERT_EQ(paired.size(), 3u);  // one entry per measure
+  EXPECT_EQ(paired[1].at("measure"), "test_champion_solved");
+  int higher = 0, lower = 0, equal = 0;
+  for (std::size_t k = 1; k <= 3; ++k) {
+    const int sbb = std::stoi(column(rows, k, "test_champion_solved"));
+    const int neat = std::stoi(column(rows, k + 3, "test_champion_solved"));
+    ASSERT_EQ(column(rows, k, "seed"), column(rows, k + 3, "seed"));
+    higher += neat > sbb ? 1 : 0;
+    lower += neat < sbb ? 1 : 0;
+    equal += neat == sbb ? 1 : 0;
+  }
+  EXPECT_EQ(paired[1].at("n"), 3);
+  EXPECT_EQ((std::vector<int>{paired[1].at("higher"), paired[1].at("lower"), paired[1].at("equal")}),
+            (std::vector<int>{higher, lower, equal}));
   const auto report = slurp(full / "report.md");
   EXPECT_NE(report.find("## Generalization, three readings"), std::string::npos);
   EXPECT_NE(report.find("## Against the paper"), std::string::npos);
@@ -247,6 +264,12 @@ TEST(Study, BadStudyFilesAreUsageErrorsThatWriteNothing) {
        ":3: arm 'a': --set algorithm.generations=many: algorithm 'sbb' key 'generations': expected an integer"},
       {"runs: 2\narms:\n  - {name: a, config: sbb.yaml}\nanalysis:\n  paper: {b: {success: 0.5}}\n",
        ":5: analysis.paper.b: not an arm of this study"},
+      {"runs: 2\narms:\n  - {name: a, config: sbb.yaml}\nanalysis:\n  paired: [[a, b]]\n",
+       ":5: analysis.paired[0]: 'b' is not an arm of this study"},
+      {"runs: 2\narms:\n  - {name: a, config: sbb.yaml}\nanalysis:\n  paired: [[a, a]]\n",
+       ":5: analysis.paired[0]: 'a' paired with itself"},
+      {"runs: 2\narms:\n  - {name: a, config: sbb.yaml}\nanalysis:\n  paired: [a]\n",
+       ":5: analysis.paired[0]: expected two arm names"},
   };
   for (const auto& c : cases) {
     const auto file = s.dir.write("bad.yaml", c.text);

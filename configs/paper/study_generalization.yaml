@@ -14,6 +14,7 @@ arms:
 analysis:
   measures: [test_champion_solved, test_population_mean_solved, test_population_union_solved, swing_up_steps]
   lower_is_better: [swing_up_steps]
+  paired: [[sbb0, sbb1]]     # level 0 of SBB 1's run of seed s is SBB 0's run of seed s
   success: solved
   paper:
     sbb0: {generalization: 4.92}

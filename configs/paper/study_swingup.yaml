@@ -13,6 +13,7 @@ arms:
 analysis:
   measures: [swing_up_steps, test_champion_solved, test_population_mean_solved, test_population_union_solved]
   lower_is_better: [swing_up_steps]
+  paired: [[sbb0, sbb1]]     # level 0 of SBB 1's run of seed s is SBB 0's run of seed s
   success: solved
   reference: 82
   reference_label: "Boone's A*"

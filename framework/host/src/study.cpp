@@ -90,7 +90,8 @@ nlohmann::json read_analysis(const Reader& r, const YAML::Node& node) {
   nlohmann::json a = nlohmann::json::object();
   if (node.IsNull()) return a;
   if (!node.IsMap()) r.fail(node, "analysis", "expected a map");
-  r.only(node, "analysis", {"measures", "lower_is_better", "success", "reference", "reference_label", "paper"});
+  r.only(node, "analysis",
+         {"measures", "lower_is_better", "success", "reference", "reference_label", "paper", "paired"});
   for (const char* list : {"measures", "lower_is_better"}) {
     const std::string key = std::string("analysis.") + list;
     if (const auto m = node[list]) {
@@ -109,6 +110,19 @@ nlohmann::json read_analysis(const Reader& r, const YAML::Node& node) {
         const std::string measure = r.text(kv.first, "analysis.paper." + name);
         a["paper"][name][measure] = r.real(kv.second, fmt::format("analysis.paper.{}.{}", name, measure));
       }
+    }
+  }
+  if (const auto pairs = node["paired"]) {
+    if (!pairs.IsSequence() || pairs.size() == 0)
+      r.fail(pairs, "analysis.paired", "expected a list of arm pairs, e.g. [[sbb0, sbb1]]");
+    a["paired"] = nlohmann::json::array();
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      const std::string key = fmt::format("analysis.paired[{}]", i);
+      const auto pair = pairs[i];
+      if (!pair.IsSequence() || pair.size() != 2) r.fail(pair, key, "expected two arm names, [A, B]");
+      const std::string first = r.text(pair[0], key), second = r.text(pair[1], key);
+      if (first == second) r.fail(pair, key, fmt::format("'{}' paired with itself", first));
+      a["paired"].push_back({first, second});
     }
   }
   if (const auto s = node["success"]) a["success"] = r.text(s, "analysis.success");
@@ -224,6 +238,12 @@ StudySpec load_study(const std::filesystem::path& file) {
       if (!names.contains(arm))
         throw ConfigError(where(file, root["analysis"]["paper"].Mark()), "analysis.paper." + arm,
                           "not an arm of this study");
+  if (spec.analysis.contains("paired"))
+    for (std::size_t i = 0; i < spec.analysis["paired"].size(); ++i)
+      for (const auto& arm : spec.analysis["paired"][i])
+        if (!names.contains(arm.get<std::string>()))
+          throw ConfigError(where(file, root["analysis"]["paired"][i].Mark()), fmt::format("analysis.paired[{}]", i),
+                            fmt::format("'{}' is not an arm of this study", arm.get<std::string>()));
   return spec;
 }
 

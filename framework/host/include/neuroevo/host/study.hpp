@@ -20,6 +20,7 @@
 //     reference_label: "Boone's A*"
 //     lower_is_better: [swing_up_steps]   # for the sentences and the best run
 //     paper: {sbb0: {success: 0.95, swing_up_steps: 102, generalization: 4.92}}   # the paper's figures, compared
+//     paired: [[sbb0, sbb1]]       # arms also compared seed by seed (Wilcoxon signed-rank on the differences)
 //
 // Output folder: study.yaml (the file as given), study.json (as resolved), <arm>/run-NNN/ (the runs), logs/,
 // runs.csv (one row per finished run: arm, run, seed and every summary field), then the analysis step's report.md,
