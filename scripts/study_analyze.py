@@ -189,12 +189,15 @@ def per_start_tables(study_dir, rows, arms) -> dict:
             if (d / "champion_test.csv").exists():
                 table = read_csv(d / "champion_test.csv")
                 out["x_name"] = list(table[0])[0]
-                solved.append([t["solved"] for t in table])
                 out["xs"][arm] = [t[out["x_name"]] for t in table]
                 out["counted"][arm] = [t.get("trivial") != 1.0 for t in table]
+                if "solved" in table[0]:  # a task's own table may name its success otherwise (docked, goal)
+                    solved.append([t["solved"] for t in table])
             if (d / "population_test.csv").exists() and r.get("test_population_size"):
-                table = read_csv(d / "population_test.csv")
+                table = read_csv(d / "population_test.csv")  # the framework's table: point, counts, solved_by
                 shares.append([t["solved_by"] / r["test_population_size"] for t in table])
+                out["counted"][arm] = [t["counts"] == 1.0 for t in table]
+                out["xs"].setdefault(arm, [t["point"] for t in table])
         if solved:
             out["champion"][arm] = np.mean(np.array(solved), axis=0)
         if shares:
@@ -230,23 +233,20 @@ def per_start_statistics(tables: dict, labels: dict) -> dict:
 
 def test_start_rates(tables, labels, figures, made):
     """Fig. 5: per test start, the share of runs whose champion solves it (and the mean share of each population)."""
-    champion, population, x_name, xs = tables["champion"], tables["population"], tables["x_name"], tables["xs"]
-    if not champion:
+    panels = [(title, ylabel, per_arm) for title, ylabel, per_arm in (
+        ("runs whose champion solves the start", "share of runs", tables["champion"]),
+        ("hosts / genomes of the final population solving the start", "mean share of the population",
+         tables["population"])) if per_arm]
+    if not panels:
         return
-    fig, axes = plt.subplots(1, 2 if population else 1, figsize=(12 if population else 6, 4), squeeze=False)
-    for arm, rate in champion.items():
-        axes[0][0].plot(xs[arm], rate, label=labels[arm])
-        if arm in population:
-            axes[0][1].plot(xs[arm], population[arm], label=labels[arm])
-    axes[0][0].set_title("runs whose champion solves the start")
-    axes[0][0].set_xlabel(x_name)
-    axes[0][0].set_ylabel("share of runs")
-    axes[0][0].legend(fontsize=8)
-    if population:
-        axes[0][1].set_title("hosts / genomes of the final population solving the start")
-        axes[0][1].set_xlabel(x_name)
-        axes[0][1].set_ylabel("mean share of the population")
-        axes[0][1].legend(fontsize=8)
+    fig, axes = plt.subplots(1, len(panels), figsize=(6 * len(panels), 4), squeeze=False)
+    for ax, (title, ylabel, per_arm) in zip(axes[0], panels):
+        for arm, rate in per_arm.items():
+            ax.plot(tables["xs"][arm], rate, label=labels[arm])
+        ax.set_title(title)
+        ax.set_xlabel(tables["x_name"])
+        ax.set_ylabel(ylabel)
+        ax.legend(fontsize=8)
     save(fig, figures, "test_start_rate", made)
 
 

@@ -113,5 +113,40 @@ class Paired(unittest.TestCase):
         self.assertEqual(r["equal"], 2)
 
 
+class PerTestStart(unittest.TestCase):
+    """study_analyze's per-start tables on a task whose own test table names its success otherwise (the truck's
+    `docked`): the population shares come from the framework's population_test.csv alone."""
+
+    def test_shares_from_population_tables(self):
+        import csv
+        import tempfile
+        import study_analyze as sa
+        with tempfile.TemporaryDirectory() as tmp:
+            study = Path(tmp)
+            rows = []
+            for arm, solved_by in (("a", [[2, 0, 4], [1, 1, 3]]), ("b", [[0, 0, 1], [4, 2, 0]])):
+                for run, counts in enumerate(solved_by):
+                    d = study / arm / f"run-{run:03d}"
+                    d.mkdir(parents=True)
+                    with open(d / "champion_test.csv", "w", newline="") as f:
+                        w = csv.writer(f)
+                        w.writerow(["x", "y", "docked", "steps", "fitness"])
+                        for k in range(3):
+                            w.writerow([25 * k, 0, 1, 100, 0.9])
+                    with open(d / "population_test.csv", "w", newline="") as f:
+                        w = csv.writer(f)
+                        w.writerow(["point", "counts", "solved_by"])
+                        for k, by in enumerate(counts):
+                            w.writerow([k, 0 if k == 1 else 1, by])  # start 1 does not count
+                    rows.append({"arm": arm, "run": float(run), "test_population_size": 4.0})
+            tables = sa.per_start_tables(study, rows, ["a", "b"])
+            self.assertEqual(tables["champion"], {})  # no `solved` column: no champion shares
+            self.assertEqual(list(tables["population"]["a"]), [3 / 8, 1 / 8, 7 / 8])
+            self.assertEqual(sa.per_start_values(tables, "a", tables["population"]["a"]), [37.5, 87.5])
+            result = sa.per_start_statistics(tables, {"a": "A", "b": "B"})
+            self.assertEqual(result["population"]["starts"], 2)
+            self.assertAlmostEqual(result["population"]["per_arm"]["b"]["mean"], 100 * (4 / 8 + 1 / 8) / 2)
+
+
 if __name__ == "__main__":
     unittest.main()
