@@ -128,8 +128,8 @@ def pairwise(groups: dict) -> list[dict]:
 def paired(x: dict, y: dict) -> dict:
     """Two arms run on the same seeds (x and y map seed to value): the Wilcoxon signed-rank test on the per-seed
     differences y - x (seeds with no difference dropped first, so scipy's exact distribution applies to small
-    samples), with the counts of seeds where y is higher, lower
-    and equal, and the mean difference. Seeds found in only one arm are left out."""
+    samples), with the counts of seeds where y is higher, lower and equal, and the mean difference. Seeds found in
+    only one arm are left out."""
     seeds = sorted(k for k in x if k in y and x[k] is not None and y[k] is not None)
     d = np.asarray([float(y[k]) - float(x[k]) for k in seeds], dtype=float)
     out = {"n": int(d.size), "higher": int((d > 0).sum()), "lower": int((d < 0).sum()), "equal": int((d == 0).sum()),
