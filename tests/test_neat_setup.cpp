@@ -7,9 +7,13 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "double_pole/double_pole.hpp"
 #include "neat/neat.hpp"
+#include "neuroevo/errors.hpp"
+#include "neuroevo/random.hpp"
 #include "neuroevo/trajectory.hpp"
 #include "support/registry.hpp"
 
@@ -227,6 +231,69 @@ TEST(DoublePoleNv, TestStartsAndAGoalThatAFailingPolicyMisses) {
   // With no test starts required and a long test as short as a training episode, the goal is the long test alone.
   const auto easy = make_task("double_pole_nv", {{"long_steps", {"5", "t"}}, {"generalization_required", {"0", "t"}}});
   EXPECT_TRUE(easy->solves(policy));  // the poles take more than 5 decisions to fall
+}
+
+TEST(DoublePoleNv, TrainingSpreadDrawsStartsInsideTheScaledTestBox) {
+  Rng rng(5);
+  // Spread 0 (the default, NEAT 1.2.1): the standard start, the long pole at 0.07 rad, whatever the generator.
+  const auto standard = make_task("double_pole_nv");
+  const Point p0 = standard->starts()->initial_point(rng);
+  EXPECT_EQ(p0.values, (std::vector<double>{0.0, 0.0, 0.07, 0.0, 0.0, 0.0}));
+  const auto spread = make_task("double_pole_nv", {{"training_spread", {"0.5", "t"}}});
+  const std::array<double, 4> half{2.16, 1.35, 0.06283152, 0.15009752};
+  std::array<double, 4> lo{}, hi{};
+  for (int k = 0; k < 2000; ++k) {
+    const Point p = k % 2 == 0 ? spread->starts()->initial_point(rng) : spread->starts()->offspring_point({}, rng);
+    ASSERT_EQ(p.values.size(), 6u);
+    for (std::size_t j = 0; j < 4; ++j) {
+      EXPECT_LE(std::abs(p.values[j]), 0.5 * half[j]);
+      lo[j] = std::min(lo[j], p.values[j]);
+      hi[j] = std::max(hi[j], p.values[j]);
+    }
+    EXPECT_EQ(p.values[4], 0.0);
+    EXPECT_EQ(p.values[5], 0.0);
+  }
+  // 2 000 uniform draws reach within 1 % of both ends of each range.
+  for (std::size_t j = 0; j < 4; ++j) {
+    EXPECT_LT(lo[j], -0.49 * half[j]);
+    EXPECT_GT(hi[j], 0.49 * half[j]);
+  }
+}
+
+TEST(Neat, FreshPointsDrawEveryPointAnewEachGeneration) {
+  const auto task = make_task("double_pole_nv", {{"training_spread", {"1", "t"}}, {"max_steps", {"200", "t"}}});
+  auto make = [](bool fresh, int gap) {
+    return settings().bind(settings().params().resolve({{"population", {"20", "t"}},
+                                                        {"point_population", {"3", "t"}},
+                                                        {"point_gap", {std::to_string(gap), "t"}},
+                                                        {"fresh_points", {fresh ? "true" : "false", "t"}}},
+                                                       "neat"));
+  };
+  EXPECT_THROW(make(true, 1), UsageError);
+  Evaluator ev(*task, 1);
+  RunContext ctx{*task, ev, 3};
+  Neat algorithm(make(true, 0));
+  algorithm.initialize(ctx);
+  std::vector<nlohmann::json> seen;
+  for (int g = 0; g < 3; ++g) {
+    algorithm.run_generation(ctx, g);
+    seen.push_back(algorithm.save_state().at("points"));
+  }
+  // Generation g evaluates points 3g + 1 … 3g + 3, each a new draw.
+  for (std::size_t g = 0; g < seen.size(); ++g) {
+    const auto& pts = seen[g].at("points");
+    ASSERT_EQ(pts.size(), 3u);
+    for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(pts[k].at("id").get<int>(), static_cast<int>(3 * g + k + 1));
+    if (g == 0) continue;
+    for (std::size_t k = 0; k < 3; ++k) EXPECT_NE(pts[k].at("values"), seen[g - 1].at("points")[k].at("values"));
+  }
+  // Without the switch and with point_gap 0 the points stay those of generation 0.
+  Neat fixed(make(false, 0));
+  fixed.initialize(ctx);
+  fixed.run_generation(ctx, 0);
+  const auto first = fixed.save_state().at("points");
+  fixed.run_generation(ctx, 1);
+  EXPECT_EQ(fixed.save_state().at("points"), first);
 }
 
 TEST(Neat, TheFirstSplitsOfARunAddNodes) {

@@ -61,7 +61,14 @@ SettingsSchema<Settings> settings() {
             "Value of the bias input (NEAT 1.2.1's experiments: 1.0 on XOR, 0.5 on double pole).")
       .flag("stop_when_solved", &S::stop_when_solved, false,
             "Stop at the first genome that solves the task's success point; it becomes the champion.")
-      .finish([](const S& x) { PointPopulation::check_sizes(x.point_size, x.point_gap, "neat"); });
+      .flag("fresh_points", &S::fresh_points, false,
+            "Every generation all points are new draws of the task's start distribution (point_gap 0); not in NEAT "
+            "1.2.1 (docs/decisions.md).")
+      .finish([](const S& x) {
+        PointPopulation::check_sizes(x.point_size, x.point_gap, "neat");
+        if (x.fresh_points && x.point_gap != 0)
+          throw UsageError("neat: fresh_points replaces every point each generation; set point_gap: 0");
+      });
   return s;
 }
 
@@ -349,7 +356,10 @@ GenerationReport Neat::run_generation(RunContext& ctx, int generation) {
     Rng rng = Rng::stream(ctx.seed, {tag("neat/breed"), g});
     breed(rng);
     Rng point_rng = Rng::stream(ctx.seed, {tag("neat/points"), g});
-    if (s_.point_gap > 0) points_.replace(starts_of(ctx.task, "neat"), s_.point_gap, point_rng);
+    if (s_.fresh_points)
+      points_.renew(starts_of(ctx.task, "neat"), point_rng);
+    else if (s_.point_gap > 0)
+      points_.replace(starts_of(ctx.task, "neat"), s_.point_gap, point_rng);
   }
   const std::uint64_t evaluations_before = ctx.evaluator.counts().evaluations;
   const OutcomeTable table = evaluate(ctx);

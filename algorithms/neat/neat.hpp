@@ -34,6 +34,7 @@ struct Settings {
   int dropoff_age;
   double bias;
   bool stop_when_solved;
+  bool fresh_points = false;
 };
 
 // NEAT's parameters bound to Settings (Table 3).

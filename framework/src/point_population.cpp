@@ -51,6 +51,10 @@ std::span<const IdentifiedPoint> PointPopulation::replace(const Starts& starts, 
   return std::span<const IdentifiedPoint>(points_).subspan(points_.size() - g);
 }
 
+void PointPopulation::renew(const Starts& starts, Rng& rng) {
+  for (auto& p : points_) p = {next_id_++, starts.initial_point(rng)};
+}
+
 void PointPopulation::check_sizes(int size, int gap, const std::string& owner) {
   if (gap > 0 && gap >= size)
     throw UsageError(fmt::format("{}: point_gap ({}) must be smaller than point_population ({})", owner, gap, size));

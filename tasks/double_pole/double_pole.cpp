@@ -203,6 +203,7 @@ struct NvSettings {
   int long_steps;
   int required;
   double start_angle;
+  double training_spread;
 };
 
 // Episodes without velocity inputs (the harder, non-Markov benchmark): one episode of the standard start scored by the
@@ -222,8 +223,8 @@ class DoublePoleNvTask final : public Task, public Starts {
     return std::make_unique<PoleBatch>(Physics{}, false, Scoring::Gruau, s_.max_steps, points);
   }
   const Starts* starts() const override { return this; }
-  Point initial_point(Rng& /*rng*/) const override { return standard(); }
-  Point offspring_point(std::span<const Point> /*survivors*/, Rng& /*rng*/) const override { return standard(); }
+  Point initial_point(Rng& rng) const override { return training_start(rng); }
+  Point offspring_point(std::span<const Point> /*survivors*/, Rng& rng) const override { return training_start(rng); }
   // The generalization test (NEAT 1.2.1 pole2_epoch): x, ẋ, θ1, θ̇1 each at 0.05, 0.25, 0.5, 0.75 and 0.95 of
   // ±2.16 m, ±1.35 m/s, ±3.6° and ±8.6°/s, the short pole at rest: 5^4 = 625 starts.
   std::vector<Point> test_points() const override {
@@ -255,6 +256,14 @@ class DoublePoleNvTask final : public Task, public Starts {
 
  private:
   Point standard() const { return Point{{0.0, 0.0, s_.start_angle, 0.0, 0.0, 0.0}}; }
+  // The standard start (NEAT 1.2.1), or with training_spread s > 0 a start drawn uniformly from s times the test
+  // starts' box (x, ẋ, θ1, θ̇1 within ±2.16 m, ±1.35 m/s, ±3.6°, ±8.6°/s), the short pole at rest.
+  Point training_start(Rng& rng) const {
+    if (s_.training_spread <= 0.0) return standard();
+    auto draw = [&](double half) { return rng.uniform(-s_.training_spread * half, s_.training_spread * half); };
+    const double x = draw(2.16), dx = draw(1.35), theta = draw(0.06283152), dtheta = draw(0.15009752);
+    return Point{{x, dx, theta, dtheta, 0.0, 0.0}};
+  }
   bool long_test(const Policy& policy) const {
     const std::array<Point, 1> start{standard()};
     PoleBatch batch(Physics{}, false, Scoring::Steps, s_.long_steps, start);
@@ -287,7 +296,10 @@ void register_double_pole(Registrar& r) {
       .integer("generalization_required", &NvSettings::required, 200, 0, 625,
                "Test starts (of 625) the goal's second test must balance (NEAT 1.2.1: 200).")
       .real("start_angle", &NvSettings::start_angle, 0.07, -0.6, 0.6,
-            "Initial angle of the long pole (rad); 0.07 ≈ 4° as in NEAT.");
+            "Initial angle of the long pole (rad); 0.07 ≈ 4° as in NEAT.")
+      .real("training_spread", &NvSettings::training_spread, 0.0, 0.0, 1.0,
+            "0: train from the standard start (NEAT 1.2.1); s > 0: from starts drawn uniformly in s times the test "
+            "starts' box (with algorithm.fresh_points, a new one each generation; docs/decisions.md).");
   r.add_task("double_pole_nv",
              "Non-Markov double pole balancing (no velocity inputs; Gruau's damping fitness, NEAT 1.2.1's tests)", nv,
              [](const NvSettings& x) { return std::make_unique<DoublePoleNvTask>(x); });

@@ -32,6 +32,8 @@ class PointPopulation {
 
   // Removes `gap` points uniformly at random, then adds `gap` offspring of the survivors. Returns the new points.
   std::span<const IdentifiedPoint> replace(const Starts& starts, int gap, Rng& rng);
+  // Replaces every point by a new draw of the initial routine, each with a new id (a fresh sample of starts).
+  void renew(const Starts& starts, Rng& rng);
 
   // Throws UsageError unless 0 ≤ gap < size (or gap = 0); `owner` names the algorithm in the message.
   static void check_sizes(int size, int gap, const std::string& owner);
