@@ -264,6 +264,36 @@ def policy_tree(study_dir, best, name, figures, made, notes):
     made.append(name)
 
 
+def paper_comparisons(paper, result):
+    """The paper's figures against ours: is each inside our 95 % interval of the mean? A key names a measure of the
+    study (or success); `generalization`, when the study has no measure of that name, stands for the three test-set
+    readings (the Acrobot paper's percentages). A figure with nothing to compare is a BadInput."""
+    comparisons = []
+    for arm, figs in paper.items():
+        for key, value in figs.items():
+            if key == "success":
+                s = result["arms"].get(arm, {}).get("success")
+                if s:
+                    comparisons.append({"arm": arm, "measure": "success", "paper": value, "ours": s["rate"],
+                                        "low": s["low"], "high": s["high"],
+                                        "inside": s["low"] <= value <= s["high"]})
+                continue
+            if key in result["measures"]:
+                targets = [key]
+            elif key == "generalization":
+                targets = [g for g, _ in GENERALIZATION if g in result["measures"]]
+            else:
+                targets = []
+            if not targets:
+                raise BadInput(f"analysis.paper.{arm}.{key}: the study has no measure {key!r} to compare")
+            for t in targets:
+                d = result["measures"][t]["per_arm"].get(arm)
+                low, high = d["mean_ci95"]
+                comparisons.append({"arm": arm, "measure": t, "paper": value, "ours": d["mean"], "low": low,
+                                    "high": high, "inside": low is not None and low <= value <= high})
+    return comparisons
+
+
 def analyze(study_dir: Path) -> dict:
     spec, rows = load(study_dir)
     analysis = spec.get("analysis", {})
@@ -302,26 +332,7 @@ def analyze(study_dir: Path) -> dict:
             result["paired"].append({"a": a, "b": b, "measure": m} | st.paired(by_seed(rows, a, m),
                                                                               by_seed(rows, b, m)))
 
-    # The paper's figures against ours: is each inside our 95 % interval of the mean?
-    comparisons = []
-    for arm, figs in paper.items():
-        for key, value in figs.items():
-            if key == "success":
-                s = result["arms"].get(arm, {}).get("success")
-                if s:
-                    comparisons.append({"arm": arm, "measure": "success", "paper": value, "ours": s["rate"],
-                                        "low": s["low"], "high": s["high"],
-                                        "inside": s["low"] <= value <= s["high"]})
-                continue
-            targets = [g for g, _ in GENERALIZATION] if key == "generalization" else [key]
-            for t in targets:
-                if t not in result["measures"]:
-                    continue
-                d = result["measures"][t]["per_arm"].get(arm)
-                low, high = d["mean_ci95"]
-                comparisons.append({"arm": arm, "measure": t, "paper": value, "ours": d["mean"], "low": low,
-                                    "high": high, "inside": low is not None and low <= value <= high})
-    result["paper"] = comparisons
+    result["paper"] = paper_comparisons(paper, result)
 
     made, notes = [], []
     pct_label = "% of counted test starts solved"

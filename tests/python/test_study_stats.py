@@ -150,3 +150,30 @@ class PerTestStart(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class AgainstThePaper(unittest.TestCase):
+    @staticmethod
+    def result(measures):
+        return {"arms": {"a": {"success": {"rate": 0.9, "low": 0.6, "high": 0.98}}},
+                "measures": {m: {"per_arm": {"a": {"mean": 10.0, "mean_ci95": (8.0, 12.0)}}} for m in measures}}
+
+    def test_a_key_that_is_a_measure_compares_with_that_measure(self):
+        import study_analyze as sa
+        # A study measuring a run field named `generalization` (the non-Markov pole's) compares the paper's figure
+        # with it, not with the Acrobot's three test-set readings.
+        c = sa.paper_comparisons({"a": {"generalization": 13.0, "success": 1.0}},
+                                 self.result(["generalization", "test_champion_solved"]))
+        self.assertEqual([(x["measure"], x["inside"]) for x in c], [("generalization", False), ("success", False)])
+
+    def test_generalization_stands_for_the_test_set_readings(self):
+        import study_analyze as sa
+        c = sa.paper_comparisons({"a": {"generalization": 9.0}},
+                                 self.result(["test_champion_solved", "test_population_mean_solved"]))
+        self.assertEqual([(x["measure"], x["inside"]) for x in c],
+                         [("test_champion_solved", True), ("test_population_mean_solved", True)])
+
+    def test_a_figure_with_no_measure_is_bad_input(self):
+        import study_analyze as sa
+        with self.assertRaisesRegex(sa.BadInput, r"analysis.paper.a.steps: the study has no measure 'steps'"):
+            sa.paper_comparisons({"a": {"steps": 80}}, self.result(["test_champion_solved"]))
