@@ -385,3 +385,54 @@ algorithm:
   EXPECT_EQ(nlohmann::json::parse(e.out).at("test_solved"),
             read_json_file(dir / "t1" / "summary.json").at("test_solved"));
 }
+
+TEST(Runner, ACheckpointWrittenBeforeAKeyExistedResumesAsTheSameRun) {
+  // A checkpoint of an older version has no entry for a key its schema gained since; at its default the key keeps
+  // the old behaviour, so the run resumes and ends as an uninterrupted one. A key the run did set is not excused.
+  TempDir dir;
+  const auto cfg = dir.write("n.yaml", R"(experiment:
+  name: new_key
+  seed: 6
+  checkpoint_every: 2
+task:
+  name: acrobot_swingup
+  max_steps: 60
+algorithm:
+  name: neat
+  generations: 6
+  population: 30
+  point_population: 8
+  point_gap: 2
+)");
+  ASSERT_EQ(run_cli({"run", cfg.string(), "--out", (dir / "full").string(), "--quiet"}).exit_code, 0);
+  for (const std::string key : {"fresh_points", "max_steps", "population"}) {
+    const auto part = dir / ("part_" + key);
+    ASSERT_EQ(run_cli({"run", cfg.string(), "--out", part.string(), "--stop-after", "3", "--quiet"}).exit_code, 130);
+    auto cp = read_json_file(part / "checkpoint.json");
+    auto identity = nlohmann::json::parse(cp.at("identity").get<std::string>());
+    auto& section = identity.at(key == "max_steps" ? "task_params" : "algorithm_params");
+    ASSERT_TRUE(section.contains(key));
+    section.erase(key);
+    cp["identity"] = identity.dump();
+    if (key == "fresh_points") {  // as an older version wrote it: its config had no such line either
+      auto config = cp.at("config").get<std::string>();
+      const auto at = config.find("  fresh_points: false\n");
+      ASSERT_NE(at, std::string::npos) << config;
+      cp["config"] = config.erase(at, std::string("  fresh_points: false\n").size());
+    }
+    dir.write("part_" + key + "/checkpoint.json", cp.dump());
+    const auto r = run_cli({"run", "--resume", part.string(), "--quiet"});
+    if (key == "fresh_points") {  // NEAT's setting left at its default
+      ASSERT_EQ(r.exit_code, 0) << r.err;
+      EXPECT_EQ(comparable_summary(dir / "full"), comparable_summary(part));
+      EXPECT_EQ(slurp(dir / "full" / "champion.json"), slurp(part / "champion.json"));
+      // The resumed run's own checkpoints carry today's identity, with the key.
+      EXPECT_TRUE(nlohmann::json::parse(read_json_file(part / "checkpoint.json").at("identity").get<std::string>())
+                      .at("algorithm_params")
+                      .contains("fresh_points"));
+    } else {  // keys the checkpoint's config sets
+      EXPECT_EQ(r.exit_code, 2) << key;
+      EXPECT_NE(r.err.find("written by a different config"), std::string::npos) << r.err;
+    }
+  }
+}

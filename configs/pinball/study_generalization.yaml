@@ -10,3 +10,4 @@ arms:
   - {name: neat, label: NEAT, config: neat_random.yaml}
 analysis:
   measures: [test_champion_solved, test_population_mean_solved, test_population_union_solved]
+  paired: [[sbb, hsbb]]     # level 0 of the two-level run of seed s is the one-level run of seed s

@@ -1,6 +1,7 @@
 #include "neuroevo/host/runner.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <fstream>
 #include <memory>
@@ -72,6 +73,24 @@ TestSet test_set(const Task& task) {
 
 std::string run_identity(const ResolvedExperiment& r) {
   return identity_json(r).dump();
+}
+
+bool identity_matches(const std::string& stored, const ResolvedExperiment& r) {
+  const nlohmann::json now = identity_json(r);
+  if (stored == now.dump()) return true;
+  nlohmann::json before = nlohmann::json::parse(stored, nullptr, false);
+  if (!before.is_object()) return false;
+  // A key its schema gained after the run was made, at its default here: a new option's default keeps the old
+  // behaviour (docs/decisions.md), so the run is the same experiment.
+  const std::array<std::pair<const char*, const Params*>, 3> sections{
+      {{"experiment", &r.experiment}, {"task_params", &r.task}, {"algorithm_params", &r.algorithm}}};
+  for (const auto& [name, params] : sections) {
+    const auto it = before.find(name);
+    if (it == before.end() || !it->is_object()) continue;
+    for (const auto& [key, value] : now.at(name).items())
+      if (!it->contains(key) && params->is_default(key)) (*it)[key] = value;
+  }
+  return before == now;
 }
 
 int load_checkpoint(const nlohmann::json& cp, const std::string& identity, Algorithm& algorithm, Evaluator& evaluator,
@@ -191,7 +210,12 @@ class SingleRun {
     const auto file = dir_ / "checkpoint.json";
     const nlohmann::json cp = read_json(file, "checkpoint");
     try {
-      const int generation = load_checkpoint(cp, identity, *algorithm_, evaluator_, ctx_);
+      // A checkpoint written before a new key was added (at its default here) resumes as the same run.
+      const ResolvedExperiment& made_by = previous_ != nullptr ? *previous_ : resolved_;
+      const bool compatible = cp.is_object() && cp.contains("identity") && cp["identity"].is_string() &&
+                              identity_matches(cp["identity"].get<std::string>(), made_by);
+      const int generation = load_checkpoint(cp, compatible ? cp["identity"].get<std::string>() : identity,
+                                             *algorithm_, evaluator_, ctx_);
       finished = cp.value("finished", false);
       if (changed) {
         auto before = identity_json(*previous_), now = identity_json(resolved_);

@@ -132,13 +132,15 @@ nlohmann::json read_analysis(const Reader& r, const YAML::Node& node) {
 }
 
 // An existing run folder: finished (summary.json and a finished checkpoint), partial, or made by another experiment.
-StudyRun::State folder_state(const std::filesystem::path& dir, const std::string& identity, const std::string& arm) {
+StudyRun::State folder_state(const std::filesystem::path& dir, const ResolvedExperiment& experiment,
+                             const std::string& arm) {
   std::error_code ec;
   if (!std::filesystem::exists(dir, ec) || std::filesystem::is_empty(dir, ec)) return StudyRun::State::Pending;
   const auto cp_file = dir / "checkpoint.json";
   if (!std::filesystem::exists(cp_file)) return StudyRun::State::Partial;  // stopped before its first checkpoint
   const nlohmann::json cp = read_json(cp_file, "checkpoint");
-  if (!cp.is_object() || !cp.contains("identity") || cp["identity"] != identity)
+  if (!cp.is_object() || !cp.contains("identity") || !cp["identity"].is_string() ||
+      !identity_matches(cp["identity"].get<std::string>(), experiment))
     throw UsageError(fmt::format(
         "{}: this run folder was made by another experiment than arm '{}' of the study now describes; move it "
         "away, or give the study another --out",
@@ -268,10 +270,10 @@ StudyPlan plan_study(StudySpec spec, const std::optional<std::filesystem::path>&
       options.sets.emplace_back("experiment.runs=1");
       options.seed = s.first_seed + static_cast<std::uint64_t>(i);
       options.out = never;
-      std::string identity;
+      ResolvedExperiment experiment;
       try {
         const ExperimentPlan p = plan_experiment(options, registry);
-        identity = run_identity(p.runs.front().config);
+        experiment = p.runs.front().config;
       } catch (const UsageError& e) {
         throw UsageError(fmt::format("{}: arm '{}': {}", arm.where, arm.name, e.what()));
       }
@@ -280,7 +282,7 @@ StudyPlan plan_study(StudySpec spec, const std::optional<std::filesystem::path>&
       run.index = i;
       run.seed = *options.seed;
       run.dir = plan.out / arm.name / fmt::format("run-{:03}", i);
-      run.state = folder_state(run.dir, identity, arm.name);
+      run.state = folder_state(run.dir, experiment, arm.name);
       if (run.state == StudyRun::State::Partial) {
         run.command = {"run", "--resume", run.dir.string(), "--quiet"};
       } else {

@@ -82,6 +82,9 @@ struct RunOutcome {
 // What a checkpoint must match to be resumed: everything that can change a result (not threads, batch width, output
 // folder or display settings), as text.
 std::string run_identity(const ResolvedExperiment& resolved);
+// Whether a stored identity (a checkpoint's) names the same experiment as `resolved`: equal, or equal once the keys
+// the schemas gained since are added at their defaults (only keys `resolved` leaves at their default).
+bool identity_matches(const std::string& stored, const ResolvedExperiment& resolved);
 
 // Restores an algorithm's and an evaluator's state from a checkpoint's JSON, which must have been written by a run of
 // `identity`; returns the generation it was written at. Throws UsageError for anything malformed (`--resume` and the
