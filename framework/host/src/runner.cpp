@@ -212,9 +212,9 @@ class SingleRun {
     try {
       // A checkpoint written before a new key was added (at its default here) resumes as the same run.
       const ResolvedExperiment& made_by = previous_ != nullptr ? *previous_ : resolved_;
-      const bool compatible = cp.is_object() && cp.contains("identity") && cp["identity"].is_string() &&
-                              identity_matches(cp["identity"].get<std::string>(), made_by);
-      const int generation = load_checkpoint(cp, compatible ? cp["identity"].get<std::string>() : identity,
+      const bool compatible = cp.is_object() && cp.contains("identity") && cp.at("identity").is_string() &&
+                              identity_matches(cp.at("identity").get<std::string>(), made_by);
+      const int generation = load_checkpoint(cp, compatible ? cp.at("identity").get<std::string>() : identity,
                                              *algorithm_, evaluator_, ctx_);
       finished = cp.value("finished", false);
       if (changed) {

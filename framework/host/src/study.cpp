@@ -139,8 +139,8 @@ StudyRun::State folder_state(const std::filesystem::path& dir, const ResolvedExp
   const auto cp_file = dir / "checkpoint.json";
   if (!std::filesystem::exists(cp_file)) return StudyRun::State::Partial;  // stopped before its first checkpoint
   const nlohmann::json cp = read_json(cp_file, "checkpoint");
-  if (!cp.is_object() || !cp.contains("identity") || !cp["identity"].is_string() ||
-      !identity_matches(cp["identity"].get<std::string>(), experiment))
+  if (!cp.is_object() || !cp.contains("identity") || !cp.at("identity").is_string() ||
+      !identity_matches(cp.at("identity").get<std::string>(), experiment))
     throw UsageError(fmt::format(
         "{}: this run folder was made by another experiment than arm '{}' of the study now describes; move it "
         "away, or give the study another --out",
