@@ -179,7 +179,8 @@ def per_start_tables(study_dir, rows, arms) -> dict:
     """Per test start and arm: the share of runs whose champion solves it and the mean share of the final
     populations solving it, with the starts' first coordinate and whether each counts (is non-trivial). Arms may
     have different test sets (xs and counted are per arm)."""
-    out = {"x_name": "test start", "xs": {}, "counted": {}, "champion": {}, "population": {}}
+    out = {"x_name": "test start", "y_name": None, "xs": {}, "ys": {}, "counted": {}, "champion": {},
+           "population": {}}
     for arm in arms:
         solved, shares = [], []
         for r in rows:
@@ -190,6 +191,9 @@ def per_start_tables(study_dir, rows, arms) -> dict:
                 table = read_csv(d / "champion_test.csv")
                 out["x_name"] = list(table[0])[0]
                 out["xs"][arm] = [t[out["x_name"]] for t in table]
+                if len(table[0]) > 1:  # the second coordinate, for a map of starts that share their first one
+                    out["y_name"] = list(table[0])[1]
+                    out["ys"][arm] = [t[out["y_name"]] for t in table]
                 out["counted"][arm] = [t.get("trivial") != 1.0 for t in table]
                 if "solved" in table[0]:  # a task's own table may name its success otherwise (docked, goal)
                     solved.append([t["solved"] for t in table])
@@ -231,13 +235,53 @@ def per_start_statistics(tables: dict, labels: dict) -> dict:
     return out
 
 
+def location_means(xs, ys, rate, counted) -> list[tuple]:
+    """(x, y, mean share) for each location of the counted test starts: a start set of more than two dimensions
+    (the truck's headings at each (x, y)) is averaged over the starts that share their first two coordinates."""
+    sums = {}
+    for x, y, v, c in zip(xs, ys, rate, counted):
+        if c:
+            total, n = sums.get((x, y), (0.0, 0))
+            sums[(x, y)] = (total + float(v), n + 1)
+    return [(x, y, total / n) for (x, y), (total, n) in sums.items()]
+
+
+def test_start_maps(panels, tables, labels, figures, made):
+    """Fig. 5 for starts of two or more coordinates: per arm, a map of the first two coloured by the share."""
+    arms = list(dict.fromkeys(a for _, _, per_arm in panels for a in per_arm))
+    fig, axes = plt.subplots(len(panels), len(arms), figsize=(4.2 * len(arms), 3.8 * len(panels)), squeeze=False)
+    for row, (title, ylabel, per_arm) in enumerate(panels):
+        for col, arm in enumerate(arms):
+            ax = axes[row][col]
+            if arm not in per_arm:
+                ax.axis("off")
+                continue
+            cells = location_means(tables["xs"][arm], tables["ys"][arm], per_arm[arm], tables["counted"][arm])
+            points = ax.scatter([c[0] for c in cells], [c[1] for c in cells], c=[c[2] for c in cells], s=60,
+                                marker="s", cmap="viridis", vmin=0.0, vmax=1.0)
+            ax.set_title(labels[arm], fontsize=10)
+            ax.set_xlabel(tables["x_name"])
+            if col == 0:
+                ax.set_ylabel(tables["y_name"])
+        fig.colorbar(points, ax=list(axes[row]), label="champions: share of runs" if per_arm is tables["champion"]
+                     else "final populations: mean share")
+    fig.suptitle(f"test starts by ({tables['x_name']}, {tables['y_name']}): the share solving them, averaged over "
+                 "the starts at each place", fontsize=10)
+    save(fig, figures, "test_start_rate", made)
+
+
 def test_start_rates(tables, labels, figures, made):
-    """Fig. 5: per test start, the share of runs whose champion solves it (and the mean share of each population)."""
+    """Fig. 5: per test start, the share of runs whose champion solves it (and the mean share of each population).
+    Starts that share their first coordinate (a grid of positions) are drawn as maps instead of lines."""
     panels = [(title, ylabel, per_arm) for title, ylabel, per_arm in (
         ("runs whose champion solves the start", "share of runs", tables["champion"]),
         ("hosts / genomes of the final population solving the start", "mean share of the population",
          tables["population"])) if per_arm]
     if not panels:
+        return
+    mapped = {a for _, _, per_arm in panels for a in per_arm}
+    if mapped <= set(tables["ys"]) and any(len(set(tables["xs"][a])) < len(tables["xs"][a]) for a in mapped):
+        test_start_maps(panels, tables, labels, figures, made)
         return
     fig, axes = plt.subplots(1, len(panels), figsize=(6 * len(panels), 4), squeeze=False)
     for ax, (title, ylabel, per_arm) in zip(axes[0], panels):

@@ -177,3 +177,12 @@ class AgainstThePaper(unittest.TestCase):
         import study_analyze as sa
         with self.assertRaisesRegex(sa.BadInput, r"analysis.paper.a.steps: the study has no measure 'steps'"):
             sa.paper_comparisons({"a": {"steps": 80}}, self.result(["test_champion_solved"]))
+
+
+class TestStartMaps(unittest.TestCase):
+    def test_location_means_average_the_counted_starts_at_each_place(self):
+        import study_analyze as sa
+        # Two headings at (25, 0), one at (50, 0); the third start at (25, 0) does not count.
+        xs, ys = [25, 25, 25, 50], [0, 0, 0, 0]
+        rate, counted = [1.0, 0.5, 0.0, 0.25], [True, True, False, True]
+        self.assertEqual(sorted(sa.location_means(xs, ys, rate, counted)), [(25, 0, 0.75), (50, 0, 0.25)])
