@@ -1,7 +1,7 @@
 # SBB vs hierarchical SBB vs NEAT on pinball's generalization setting (issue 11).
 #   NEUROEVO_PLUGIN_PATH=build/plugins build/bin/neuroevo study configs/pinball/study_generalization.yaml
 name: pinball_study_generalization
-runs: 10
+runs: 20
 set:
   experiment.test_every: 50
 arms:
