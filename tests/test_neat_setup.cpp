@@ -287,6 +287,13 @@ TEST(Neat, FreshPointsDrawEveryPointAnewEachGeneration) {
     if (g == 0) continue;
     for (std::size_t k = 0; k < 3; ++k) EXPECT_NE(pts[k].at("values"), seen[g - 1].at("points")[k].at("values"));
   }
+  // A task without start points has nothing to draw anew: refused before the first generation.
+  const auto xor_task = make_task("xor");
+  Evaluator xor_ev(*xor_task, 1);
+  RunContext xor_ctx{*xor_task, xor_ev, 3};
+  Neat no_starts(settings().bind(settings().params().resolve(
+      {{"point_population", {"1", "t"}}, {"point_gap", {"0", "t"}}, {"fresh_points", {"true", "t"}}}, "neat")));
+  EXPECT_THROW(no_starts.initialize(xor_ctx), UsageError);
   // Without the switch and with point_gap 0 the points stay those of generation 0.
   Neat fixed(make(false, 0));
   fixed.initialize(ctx);

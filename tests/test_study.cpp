@@ -264,6 +264,9 @@ TEST(Study, BadStudyFilesAreUsageErrorsThatWriteNothing) {
        ":3: arm 'a': --set algorithm.generations=many: algorithm 'sbb' key 'generations': expected an integer"},
       {"runs: 2\narms:\n  - {name: a, config: sbb.yaml}\nanalysis:\n  paper: {b: {success: 0.5}}\n",
        ":5: analysis.paper.b: not an arm of this study"},
+      {"runs: 2\narms:\n  - {name: a, config: sbb.yaml}\nanalysis:\n  measures: [swing_up_steps]\n  paper:\n"
+       "    a: {swing_up_step: 80}\n",
+       ":7: analysis.paper.a.swing_up_step: not a measure of this study (analysis.measures: [\"swing_up_steps\"])"},
       {"runs: 2\narms:\n  - {name: a, config: sbb.yaml}\nanalysis:\n  paired: [[a, b]]\n",
        ":5: analysis.paired[0]: 'b' is not an arm of this study"},
       {"runs: 2\narms:\n  - {name: a, config: sbb.yaml}\nanalysis:\n  paired: [[a, a]]\n",

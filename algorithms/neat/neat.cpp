@@ -89,6 +89,7 @@ void Neat::initialize(RunContext& ctx) {
     points_ = PointPopulation(*ctx.task.starts(), s_.point_size, point_rng);
   } else {
     // A task without start points runs one fixed episode per genome.
+    if (s_.fresh_points) throw UsageError("neat: fresh_points draws new start points, and this task has none");
     if (s_.point_size != 1 || s_.point_gap != 0)
       throw UsageError(
           "neat: this task has no start points (every episode is the same): set algorithm.point_population: 1 and "

@@ -236,10 +236,21 @@ StudySpec load_study(const std::filesystem::path& file) {
     spec.arms.push_back(std::move(arm));
   }
   if (spec.analysis.contains("paper"))
-    for (const auto& [arm, values] : spec.analysis["paper"].items())
+    for (const auto& [arm, values] : spec.analysis["paper"].items()) {
       if (!names.contains(arm))
         throw ConfigError(where(file, root["analysis"]["paper"].Mark()), "analysis.paper." + arm,
                           "not an arm of this study");
+      // With the measures listed, a figure must name one of them (or the success rate, or `generalization`, the
+      // test-set readings); the analysis step checks the same against its default measures.
+      if (!spec.analysis.contains("measures")) continue;
+      const auto& measures = spec.analysis["measures"];
+      for (const auto& [key, value] : values.items())
+        if (key != "success" && key != "generalization" &&
+            std::find(measures.begin(), measures.end(), key) == measures.end())
+          throw ConfigError(where(file, root["analysis"]["paper"][arm].Mark()),
+                            fmt::format("analysis.paper.{}.{}", arm, key),
+                            fmt::format("not a measure of this study (analysis.measures: {})", measures.dump()));
+    }
   if (spec.analysis.contains("paired"))
     for (std::size_t i = 0; i < spec.analysis["paired"].size(); ++i)
       for (const auto& arm : spec.analysis["paired"][i])
