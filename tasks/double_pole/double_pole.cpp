@@ -206,6 +206,10 @@ struct NvSettings {
   double training_spread;
 };
 
+// Half-widths of the box the non-Markov test starts span (NEAT 1.2.1 pole2_epoch): x, ẋ, θ1, θ̇1 within ±2.16 m,
+// ±1.35 m/s, ±3.6° and ±8.6°/s.
+constexpr std::array<double, 4> kTestBox{2.16, 1.35, 0.06283152, 0.15009752};
+
 // Episodes without velocity inputs (the harder, non-Markov benchmark): one episode of the standard start scored by the
 // damping fitness trains; the goal is NEAT 1.2.1's two tests (Stanley & Miikkulainen 2002 §4.2): balance
 // `long_steps` (100 000) decisions from the standard start, then at least `required` (200) of the 625 test starts for
@@ -229,14 +233,16 @@ class DoublePoleNvTask final : public Task, public Starts {
   // ±2.16 m, ±1.35 m/s, ±3.6° and ±8.6°/s, the short pole at rest: 5^4 = 625 starts.
   std::vector<Point> test_points() const override {
     constexpr std::array<double, 5> kFractions{0.05, 0.25, 0.5, 0.75, 0.95};
+    // The fraction f of [−h, h]: f · 2h − h (2h is exact, so these are 1.2.1's own numbers bit for bit).
+    auto at = [](double f, double h) { return f * (2.0 * h) - h; };
     std::vector<Point> points;
     points.reserve(625);
     for (const double a : kFractions)
       for (const double b : kFractions)
         for (const double c : kFractions)
           for (const double d : kFractions)
-            points.push_back(Point{{a * 4.32 - 2.16, b * 2.70 - 1.35, c * 0.12566304 - 0.06283152,
-                                    d * 0.30019504 - 0.15009752, 0.0, 0.0}});
+            points.push_back(
+                Point{{at(a, kTestBox[0]), at(b, kTestBox[1]), at(c, kTestBox[2]), at(d, kTestBox[3]), 0.0, 0.0}});
     return points;
   }
   bool has_goal() const override { return true; }
@@ -261,7 +267,7 @@ class DoublePoleNvTask final : public Task, public Starts {
   Point training_start(Rng& rng) const {
     if (s_.training_spread <= 0.0) return standard();
     auto draw = [&](double half) { return rng.uniform(-s_.training_spread * half, s_.training_spread * half); };
-    const double x = draw(2.16), dx = draw(1.35), theta = draw(0.06283152), dtheta = draw(0.15009752);
+    const double x = draw(kTestBox[0]), dx = draw(kTestBox[1]), theta = draw(kTestBox[2]), dtheta = draw(kTestBox[3]);
     return Point{{x, dx, theta, dtheta, 0.0, 0.0}};
   }
   bool long_test(const Policy& policy) const {
