@@ -125,6 +125,7 @@ int run_cli(int argc, char** argv, neuroevo::Registry& registry, neuroevo::Clust
   int threads = 0;
   std::string out;
   std::string resume;
+  std::string from;
   int stop_after = 0;
   bool quiet = false;
   run->add_option("CONFIG", config, "Experiment config (YAML)");
@@ -135,6 +136,9 @@ int run_cli(int argc, char** argv, neuroevo::Registry& registry, neuroevo::Clust
           ->check(CLI::Range(0, 1024));
   auto* out_opt = run->add_option("--out", out, "Output folder (overrides experiment.output)");
   auto* resume_opt = run->add_option("--resume", resume, "Continue the run in this output folder from its checkpoint");
+  auto* from_opt = run->add_option("--from", from,
+                                   "Start from the finished run in this folder, which CONFIG continues (e.g. a "
+                                   "one-level SBB run of the same seed for two levels); the folder is only read");
   auto* stop_opt = run->add_option("--stop-after", stop_after,
                                    "Stop as Ctrl-C would (checkpoint, exit 130) once this many generations are done")
                        ->check(CLI::PositiveNumber);
@@ -231,6 +235,7 @@ int run_cli(int argc, char** argv, neuroevo::Registry& registry, neuroevo::Clust
   if (threads_opt->count() > 0) run_options.threads = threads;
   if (out_opt->count() > 0) run_options.out = out;
   if (resume_opt->count() > 0) run_options.resume = resume;
+  if (from_opt->count() > 0) run_options.from = from;
   if (stop_opt->count() > 0) run_options.stop_after = stop_after;
   stop_on_signals();  // from here a Ctrl-C or SIGTERM ends the run after a generation, with a checkpoint
   // Over MPI: built before anything can fail, so that the other ranks are told to stop whatever happens here.

@@ -205,7 +205,33 @@ int study_command(const Registry& registry, const StudyOptions& options, const s
   const auto busy = [&] {
     return std::count_if(slots.begin(), slots.end(), [](const Slot& s) { return s.run != nullptr; });
   };
-  std::size_t next = 0, finished = 0, failed = 0;
+  std::size_t unstarted = todo.size(), finished = 0, failed = 0;
+  // Per run of the plan: 1 finished (before or here), −1 failed or skipped, 0 not yet; a run with a source (`from`)
+  // starts once its source has finished.
+  std::vector<int> result(plan.runs.size(), 0);
+  for (std::size_t i = 0; i < plan.runs.size(); ++i)
+    if (plan.runs[i].state == StudyRun::State::Done) result[i] = 1;
+  const auto index_of = [&](const StudyRun* run) { return static_cast<std::size_t>(run - plan.runs.data()); };
+  std::vector<std::uint8_t> started(todo.size(), 0);
+  const auto next_ready = [&]() -> const StudyRun* {
+    for (std::size_t t = 0; t < todo.size(); ++t) {
+      if (started[t] != 0) continue;
+      const StudyRun* run = todo[t];
+      if (run->after && result[*run->after] == 0) continue;  // its source is still to finish
+      started[t] = 1;
+      --unstarted;
+      if (run->after && result[*run->after] < 0) {
+        ++failed;
+        result[index_of(run)] = -1;
+        const StudyRun& source = plan.runs[*run->after];
+        fmt::print(stderr, "study {}: {}/run-{:03} skipped: it starts from {}/run-{:03}, which failed\n", spec.name,
+                   spec.arms[run->arm].name, run->index, spec.arms[source.arm].name, source.index);
+        continue;
+      }
+      return run;
+    }
+    return nullptr;
+  };
   double busy_seconds = 0.0;  // wall time of the runs finished here
   bool interrupted = false, forwarded = false;
 
@@ -219,6 +245,7 @@ int study_command(const Registry& registry, const StudyOptions& options, const s
       interrupted = true;
       return;
     }
+    result[index_of(run)] = code == 0 ? 1 : -1;
     if (code != 0) {
       ++failed;
       fmt::print(stderr, "study {}: {} (seed {}) failed with exit code {}{}: see {}\n", spec.name, name, run->seed,
@@ -236,7 +263,7 @@ int study_command(const Registry& registry, const StudyOptions& options, const s
                remaining > 0 ? fmt::format(" · ETA {}", duration(eta)) : std::string());
   };
 
-  while ((!interrupted && next < todo.size()) || busy() > 0) {
+  while ((!interrupted && unstarted > 0) || busy() > 0) {
     if (stop.load() && !forwarded) {
       interrupted = forwarded = true;
       for (const Slot& slot : slots) {
@@ -248,9 +275,10 @@ int study_command(const Registry& registry, const StudyOptions& options, const s
       }
     }
     for (Slot& slot : slots) {
-      if (interrupted || next >= todo.size()) break;
+      if (interrupted || unstarted == 0) break;
       if (slot.run != nullptr) continue;
-      const StudyRun* run = todo[next++];
+      const StudyRun* run = next_ready();
+      if (run == nullptr) break;  // the rest wait for runs still going
       std::vector<std::string> args;
       for (const auto& p : options.plugins) args.insert(args.end(), {"--plugin", p.string()});
       args.insert(args.end(), run->command.begin(), run->command.end());

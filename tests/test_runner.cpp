@@ -6,6 +6,8 @@
 
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "support/cli.hpp"
 
 using neuroevo::test::comparable_summary;
@@ -306,6 +308,78 @@ algorithm:
   EXPECT_EQ(slurp(one / "champion.json"), slurp(dir / "two" / "champion.json"));
   EXPECT_NE(slurp(one / "config.yaml").find("levels: 2"), std::string::npos);
   EXPECT_NE(slurp(one / "champion.dot").find("level 1 host"), std::string::npos);
+}
+
+TEST(Runner, FromAFinishedRunEqualsTheRunFromTheStart) {
+  // `run CONFIG --from DIR`: a two-level hsbb run started from a finished one-level sbb run of the same seed ends as
+  // the two-level run made from the start; DIR is left as it was. Runs that cannot continue DIR are refused.
+  TempDir dir;
+  const auto sbb = dir.write("sbb.yaml", R"(experiment:
+  name: one_level
+  seed: 5
+  test_every: 2
+task:
+  name: acrobot_generalization
+  max_steps: 40
+  test_points: 20
+algorithm:
+  name: sbb
+  generations: 4
+  host_population: 16
+  host_gap: 8
+  point_population: 12
+  point_gap: 3
+)");
+  const auto hsbb = dir.write("hsbb.yaml", "extends: sbb.yaml\nexperiment:\n  name: two_levels\nalgorithm:\n  name: hsbb\n");
+  const auto one = dir / "one", two = dir / "two", cont = dir / "cont";
+  ASSERT_EQ(run_cli({"run", sbb.string(), "--out", one.string(), "--quiet"}).exit_code, 0);
+  ASSERT_EQ(run_cli({"run", hsbb.string(), "--out", two.string(), "--quiet"}).exit_code, 0);
+  const std::string source_checkpoint = slurp(one / "checkpoint.json");
+  auto r = run_cli({"run", hsbb.string(), "--from", one.string(), "--out", cont.string(), "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  expect_same_run(two, cont);
+  EXPECT_EQ(read_json_file(cont / "summary.json").at("levels"), 2);
+  EXPECT_EQ(slurp(one / "checkpoint.json"), source_checkpoint);
+  // The continued run resumes from its own folder like any other.
+  r = run_cli({"run", "--resume", cont.string(), "--quiet"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const std::vector<Case> cases{
+      {{"--seed", "6"}, "cannot start from this run of 'sbb': experiment.seed differ"},
+      {{"--set", "task.max_steps=50"}, "task_params.max_steps differ"},
+      {{"--set", "algorithm.p_md=0.5"}, "the algorithm does not accept its parameters"},
+      {{"--set", "algorithm.levels=1"}, ""},  // the same run again: allowed, and nothing to add
+  };
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const auto out = dir / fmt::format("bad{}", i);
+    std::vector<std::string> args{"run", hsbb.string(), "--from", one.string(), "--out", out.string(), "--quiet"};
+    args.insert(args.end(), cases[i].args.begin(), cases[i].args.end());
+    r = run_cli(args);
+    if (cases[i].message.empty()) {
+      EXPECT_EQ(r.exit_code, 0) << r.err;
+      continue;
+    }
+    EXPECT_EQ(r.exit_code, 2) << cases[i].message;
+    EXPECT_NE(r.err.find(one.string() + ": a run of algorithm 'hsbb'"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(cases[i].message), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out)) << cases[i].message;
+  }
+  // A run that has not finished, a folder without a checkpoint, and --resume with --from.
+  const auto partial = dir / "partial";
+  ASSERT_EQ(run_cli({"run", sbb.string(), "--out", partial.string(), "--quiet", "--stop-after", "2"}).exit_code, 130);
+  r = run_cli({"run", hsbb.string(), "--from", partial.string(), "--out", (dir / "p2").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("the run has not finished (continue it with --resume"), std::string::npos) << r.err;
+  r = run_cli({"run", hsbb.string(), "--from", (dir / "nowhere").string(), "--out", (dir / "p3").string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("nowhere: not a run folder with a checkpoint"), std::string::npos) << r.err;
+  r = run_cli({"run", "--resume", cont.string(), "--from", one.string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--resume and --from: give one"), std::string::npos) << r.err;
 }
 
 TEST(Runner, SbbIsIdenticalAtOneAndTwoThreadsAndAfterAResume) {

@@ -6,6 +6,8 @@
 #include <csignal>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "support/cli.hpp"
 
 using neuroevo::test::read_json_file;
@@ -245,6 +247,44 @@ TEST(Study, ARunJudgesItsChampionAndItsPopulationOnTheTestSet) {
   EXPECT_NE(bad.err.find("experiment.test_every: task 'xor' has no test set"), std::string::npos) << bad.err;
 }
 
+TEST(Study, AnArmFromAnotherArmContinuesItsRunsWithTheResultsOfRunsFromTheStart) {
+  // Two levels from each one-level run of the same seed (`from`), against the same two-level arm run from the start:
+  // the same runs.csv (wall times aside); each continued run's log begins with the source's rows, wall times and all
+  // (copied, not recomputed).
+  Study s;
+  const auto from_file = s.dir.write("from.yaml", R"(name: from
+runs: 2
+first_seed: 4
+arms:
+  - {name: one, config: sbb.yaml}
+  - {name: two, config: sbb.yaml, set: {algorithm.levels: 2}, from: one}
+)");
+  const auto plain_file = s.dir.write("plain.yaml", R"(name: plain
+runs: 2
+first_seed: 4
+arms:
+  - {name: one, config: sbb.yaml}
+  - {name: two, config: sbb.yaml, set: {algorithm.levels: 2}}
+)");
+  const auto from = s.dir / "from", plain = s.dir / "plain";
+  auto r = run_cli({"study", from_file.string(), "--out", from.string(), "--jobs", "2"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  r = run_cli({"study", plain_file.string(), "--out", plain.string(), "--jobs", "2"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(runs_without_wall(from), runs_without_wall(plain));
+  const auto rows = runs_without_wall(from);
+  ASSERT_EQ(rows.size(), 5U);
+  for (int i = 0; i < 2; ++i) {
+    const auto run = fmt::format("run-{:03}", i);
+    const auto source = slurp(from / "one" / run / "generations.csv");
+    const auto continued = slurp(from / "two" / run / "generations.csv");
+    EXPECT_EQ(continued.substr(0, source.size()), source);
+    EXPECT_GT(continued.size(), source.size());
+    EXPECT_EQ(slurp(from / "two" / run / "champion.json"), slurp(plain / "two" / run / "champion.json"));
+    EXPECT_EQ(read_json_file(from / "two" / run / "summary.json").at("generations"), 40);
+  }
+}
+
 TEST(Study, BadStudyFilesAreUsageErrorsThatWriteNothing) {
   Study s;
   const auto out = s.dir / "out";
@@ -273,6 +313,14 @@ TEST(Study, BadStudyFilesAreUsageErrorsThatWriteNothing) {
        ":5: analysis.paired[0]: 'a' paired with itself"},
       {"runs: 2\narms:\n  - {name: a, config: sbb.yaml}\nanalysis:\n  paired: [a]\n",
        ":5: analysis.paired[0]: expected two arm names"},
+      {"runs: 2\narms:\n  - {name: a, config: sbb.yaml, from: b}\n  - {name: b, config: sbb.yaml}\n",
+       ":3: arms[0].from: 'b' is not an arm listed before this one"},
+      {"runs: 2\narms:\n  - {name: a, config: sbb.yaml}\n  - {name: b, config: neat.yaml, from: a}\n",
+       ":4: arm 'b' from arm 'a': a run of algorithm 'neat' cannot start from this run of 'sbb'"},
+      {"runs: 2\narms:\n  - {name: a, config: sbb.yaml}\n"
+       "  - {name: b, config: sbb.yaml, from: a, set: {algorithm.levels: 2, task.max_steps: 100}}\n",
+       ":4: arm 'b' from arm 'a': a run of algorithm 'sbb' cannot start from this run of 'sbb': task_params.max_steps "
+       "differ"},
   };
   for (const auto& c : cases) {
     const auto file = s.dir.write("bad.yaml", c.text);

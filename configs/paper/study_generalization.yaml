@@ -9,7 +9,7 @@ set:
   experiment.test_every: 50
 arms:
   - {name: sbb0, label: SBB 0, config: acrobot_generalization_sbb.yaml}
-  - {name: sbb1, label: SBB 1, config: acrobot_generalization_hsbb.yaml}
+  - {name: sbb1, label: SBB 1, config: acrobot_generalization_hsbb.yaml, from: sbb0}
   - {name: neat, label: NEAT, config: acrobot_generalization_neat.yaml}
 analysis:
   measures: [test_champion_solved, test_population_mean_solved, test_population_union_solved, swing_up_steps]

@@ -8,7 +8,7 @@ set:
   experiment.test_every: 50
 arms:
   - {name: sbb0, label: SBB 0, config: acrobot_swingup_sbb.yaml}
-  - {name: sbb1, label: SBB 1, config: acrobot_swingup_hsbb.yaml}
+  - {name: sbb1, label: SBB 1, config: acrobot_swingup_hsbb.yaml, from: sbb0}
   - {name: neat, label: NEAT, config: acrobot_swingup_neat.yaml}
 analysis:
   measures: [swing_up_steps, test_champion_solved, test_population_mean_solved, test_population_union_solved]

@@ -6,7 +6,7 @@ set:
   experiment.test_every: 50
 arms:
   - {name: sbb, label: SBB, config: sbb_uniform.yaml}
-  - {name: hsbb, label: SBB 2 levels, config: hsbb_uniform.yaml}
+  - {name: hsbb, label: SBB 2 levels, config: hsbb_uniform.yaml, from: sbb}
   - {name: neat, label: NEAT, config: neat_uniform.yaml}
 analysis:
   measures: [test_champion_solved, test_population_mean_solved, test_population_union_solved]

@@ -115,6 +115,44 @@ int load_checkpoint(const nlohmann::json& cp, const std::string& identity, Algor
   }
 }
 
+void check_continuation(const ResolvedExperiment& previous, const ResolvedExperiment& next, const Registry& registry,
+                        const std::string& where) {
+  auto before = identity_json(previous), now = identity_json(next);
+  for (auto* j : {&before, &now}) {
+    j->erase("algorithm");
+    j->erase("algorithm_params");
+    j->at("experiment").erase("name");
+  }
+  auto keys = [](const Params& p) {
+    std::vector<std::string> k;
+    for (const auto& [key, value] : p.values()) k.push_back(key);
+    return k;
+  };
+  // The keys that differ, for the message ("task_params.max_steps", "experiment.seed").
+  std::vector<std::string> differ;
+  for (const auto& [section, value] : now.items()) {
+    if (!before.contains(section)) {
+      differ.push_back(section);
+    } else if (value.is_object() && before.at(section).is_object()) {
+      for (const auto& [key, v] : value.items())
+        if (!before.at(section).contains(key) || before.at(section).at(key) != v)
+          differ.push_back(fmt::format("{}.{}", section, key));
+    } else if (value != before.at(section)) {
+      differ.push_back(section);
+    }
+  }
+  const bool same_keys = keys(previous.algorithm) == keys(next.algorithm);
+  const bool accepted =
+      same_keys && registry.algorithm(next.algorithm_name).create(next.algorithm)->continue_from(previous.algorithm);
+  if (!differ.empty() || !accepted)
+    throw UsageError(fmt::format(
+        "{}: a run of algorithm '{}' cannot start from this run of '{}': {} (it must be the same experiment, with "
+        "only the changes the algorithm accepts to continue a run, such as more levels)",
+        where, next.algorithm_name, previous.algorithm_name,
+        !differ.empty() ? fmt::format("{} differ", fmt::join(differ, ", "))
+                        : std::string("the algorithm does not accept its parameters")));
+}
+
 namespace {
 
 class SingleRun {
@@ -122,6 +160,7 @@ class SingleRun {
   SingleRun(const RunPlan& plan, const Registry& registry, RunObserver& observer, const std::atomic<bool>& stop,
             ClusterEpisodes* cluster)
       : plan_(plan),
+        registry_(registry),
         resolved_(plan.config),
         previous_(plan.previous ? &*plan.previous : nullptr),
         dir_(plan.dir),
@@ -147,9 +186,19 @@ class SingleRun {
     const std::string identity = run_identity(resolved_);
     int generation = 0;
     const bool changed = previous_ != nullptr && run_identity(*previous_) != identity;
-    if (resuming && std::filesystem::exists(dir_ / "checkpoint.json")) {
+    if (plan_.from) {
+      // The finished run's log up to its checkpoint, then its state; a checkpoint here at once, so that a run stopped
+      // from now on resumes from this folder alone.
+      const auto source_log = *plan_.from / "generations.csv";
+      if (std::filesystem::exists(source_log)) write_file_atomic(dir_ / "generations.csv", read_file(source_log));
       bool finished = false;
-      generation = restore(previous_ != nullptr ? run_identity(*previous_) : identity, changed, finished);
+      generation = restore(*plan_.from, run_identity(*previous_), true, finished);
+      spdlog::info("{}: starting from {} at generation {}", dir_.string(), plan_.from->string(), generation);
+      write_file_atomic(dir_ / "config.yaml", to_yaml(resolved_));
+      checkpoint(identity, generation, wall_before_, false);
+    } else if (resuming && std::filesystem::exists(dir_ / "checkpoint.json")) {
+      bool finished = false;
+      generation = restore(dir_, previous_ != nullptr ? run_identity(*previous_) : identity, changed, finished);
       if (finished && !changed) {
         spdlog::info("{}: the run is already finished", dir_.string());
         summary = read_json(dir_ / "summary.json", "summary");
@@ -164,7 +213,7 @@ class SingleRun {
       algorithm_->initialize(ctx_);
       if (resuming) std::filesystem::remove(dir_ / "generations.csv");  // killed before its first checkpoint
     }
-    if (!resuming || changed) write_file_atomic(dir_ / "config.yaml", to_yaml(resolved_));
+    if (!plan_.from && (!resuming || changed)) write_file_atomic(dir_ / "config.yaml", to_yaml(resolved_));
 
     const int planned = algorithm_->planned_generations();
     const int first_generation = generation;
@@ -204,10 +253,10 @@ class SingleRun {
   }
 
  private:
-  // Loads the checkpoint, which must have been written with `identity`. With `changed` the run continues with
-  // the new parameters, which the algorithm must accept.
-  int restore(const std::string& identity, bool changed, bool& finished) {
-    const auto file = dir_ / "checkpoint.json";
+  // Loads the checkpoint in `folder` (this run's, or the finished run it starts from), which must have been written
+  // with `identity`. With `changed` the run continues with the new parameters, which the algorithm must accept.
+  int restore(const std::filesystem::path& folder, const std::string& identity, bool changed, bool& finished) {
+    const auto file = folder / "checkpoint.json";
     const nlohmann::json cp = read_json(file, "checkpoint");
     try {
       // A checkpoint written before a new key was added (at its default here) resumes as the same run.
@@ -217,7 +266,15 @@ class SingleRun {
       const int generation = load_checkpoint(cp, compatible ? cp.at("identity").get<std::string>() : identity,
                                              *algorithm_, evaluator_, ctx_);
       finished = cp.value("finished", false);
-      if (changed) {
+      if (plan_.from) {
+        if (!finished)
+          throw UsageError(fmt::format("{}: the run has not finished (continue it with --resume {} first)",
+                                       folder.string(), folder.string()));
+        check_continuation(*previous_, resolved_, registry_, folder.string());
+        if (!algorithm_->continue_from(previous_->algorithm))
+          throw UsageError(fmt::format("{}: algorithm '{}' cannot continue this run", folder.string(),
+                                       resolved_.algorithm_name));
+      } else if (changed) {
         auto before = identity_json(*previous_), now = identity_json(resolved_);
         before.erase("algorithm_params");
         now.erase("algorithm_params");
@@ -232,7 +289,7 @@ class SingleRun {
       return generation;
     } catch (const UsageError& e) {
       const std::string what = e.what();
-      throw UsageError(what.starts_with(dir_.string()) ? what : fmt::format("{}: {}", file.string(), what));
+      throw UsageError(what.starts_with(folder.string()) ? what : fmt::format("{}: {}", file.string(), what));
     } catch (const std::exception& e) {
       throw UsageError(fmt::format("{}: corrupt checkpoint: {}", file.string(), e.what()));
     }
@@ -387,6 +444,7 @@ class SingleRun {
   }
 
   const RunPlan& plan_;
+  const Registry& registry_;
   const ResolvedExperiment& resolved_;
   const ResolvedExperiment* previous_;
   std::filesystem::path dir_;
@@ -404,12 +462,28 @@ class SingleRun {
   std::string headline_;
 };
 
+// The config a finished run (--from DIR) was made with: its checkpoint's copy.
+ExperimentConfig source_config(const std::filesystem::path& dir) {
+  const auto cp_file = dir / "checkpoint.json";
+  if (!std::filesystem::exists(cp_file))
+    throw UsageError(fmt::format("--from {}: not a run folder with a checkpoint", dir.string()));
+  const auto cp = read_json(cp_file, "checkpoint");
+  if (!cp.is_object() || !cp.contains("config") || !cp.at("config").is_string())
+    throw UsageError(fmt::format("{}: corrupt checkpoint: no config", cp_file.string()));
+  if (!cp.value("finished", false))
+    throw UsageError(
+        fmt::format("--from {}: the run has not finished (continue it with --resume {} first)", dir.string(),
+                    dir.string()));
+  return parse_experiment_config(cp.at("config").get<std::string>(), cp_file);
+}
+
 }  // namespace
 
 ExperimentPlan plan_experiment(const RunOptions& options, const Registry& registry) {
   ExperimentConfig config;
   std::optional<ExperimentConfig> previous;  // resuming with --set: the config the run was written with
   const bool resuming = options.resume.has_value();
+  if (resuming && options.from) throw UsageError("--resume and --from: give one");
   if (resuming) {
     if (!options.config.empty() || options.seed || options.out)
       throw UsageError(
@@ -437,6 +511,7 @@ ExperimentPlan plan_experiment(const RunOptions& options, const Registry& regist
     for (const auto& s : options.sets) apply_override(config, s);
     if (options.seed) config.experiment["seed"] = GivenValue{std::to_string(*options.seed), "--seed"};
     if (options.out) config.experiment["output"] = GivenValue{options.out->string(), "--out"};
+    if (options.from) previous = source_config(*options.from);
   }
   if (options.threads) config.experiment["threads"] = GivenValue{std::to_string(*options.threads), "--threads"};
 
@@ -471,14 +546,22 @@ ExperimentPlan plan_experiment(const RunOptions& options, const Registry& regist
   if (plan.several && previous)
     throw UsageError(fmt::format("--resume {} with --set: continue the runs one by one (--resume {}/run-000 ...)",
                                  plan.out.string(), plan.out.string()));
+  if (options.from) {
+    if (plan.several)
+      throw UsageError("--from: experiment.runs must be 1 (a run starts from one finished run)");
+    if (std::filesystem::weakly_canonical(*options.from) == std::filesystem::weakly_canonical(plan.out))
+      throw UsageError(fmt::format("--from {}: give another --out for the new run", options.from->string()));
+    check_continuation(*resolved_previous, plan.config, registry, options.from->string());
+  }
   if (!plan.several) {
-    plan.runs.push_back({plan.out, plan.config, resolved_previous, resuming});
+    plan.runs.push_back({plan.out, plan.config, resolved_previous, resuming, options.from});
     return plan;
   }
   for (int i = 0; i < settings.runs; ++i) {
     const auto dir = plan.out / fmt::format("run-{:03}", i);
     const auto seed = settings.seed + static_cast<std::uint64_t>(i);
-    plan.runs.push_back({dir, single_run(plan.config, seed), std::nullopt, resuming && folder_has_files(dir)});
+    plan.runs.push_back(
+        {dir, single_run(plan.config, seed), std::nullopt, resuming && folder_has_files(dir), std::nullopt});
   }
   return plan;
 }

@@ -175,8 +175,10 @@ std::string csv_cell(const nlohmann::json& v) {
 
 nlohmann::json StudySpec::to_json() const {
   nlohmann::json arms_json = nlohmann::json::array();
-  for (const auto& a : arms)
+  for (const auto& a : arms) {
     arms_json.push_back({{"name", a.name}, {"label", a.label}, {"config", a.config.string()}, {"set", a.sets}});
+    if (a.from) arms_json.back()["from"] = arms[*a.from].name;
+  }
   return {{"name", name}, {"file", file.string()}, {"runs", runs},        {"first_seed", first_seed},
           {"jobs", jobs}, {"arms", arms_json},     {"analysis", analysis}};
 }
@@ -216,7 +218,7 @@ StudySpec load_study(const std::filesystem::path& file) {
     const auto node = arms[i];
     const std::string what = fmt::format("arms[{}]", i);
     if (!node.IsMap()) r.fail(node, what, "expected a map with name and config");
-    r.only(node, what, {"name", "label", "config", "set"});
+    r.only(node, what, {"name", "label", "config", "set", "from"});
     StudyArm arm;
     arm.where = where(file, node.Mark());
     if (!node["name"]) r.fail(node, what + ".name", "missing");
@@ -233,6 +235,15 @@ StudySpec load_study(const std::filesystem::path& file) {
       r.fail(node["config"], what + ".config", fmt::format("no such config file {}", arm.config.string()));
     arm.sets = common;
     if (node["set"]) r.sets(node["set"], what + ".set", arm.sets);
+    if (node["from"]) {
+      const std::string source = r.text(node["from"], what + ".from");
+      const auto it = std::find_if(spec.arms.begin(), spec.arms.end(), [&](const StudyArm& a) { return a.name == source; });
+      if (it == spec.arms.end())
+        r.fail(node["from"], what + ".from",
+               fmt::format("'{}' is not an arm listed before this one (an arm starts from an earlier arm's runs)",
+                           source));
+      arm.from = static_cast<std::size_t>(it - spec.arms.begin());
+    }
     spec.arms.push_back(std::move(arm));
   }
   if (spec.analysis.contains("paper"))
@@ -272,6 +283,7 @@ StudyPlan plan_study(StudySpec spec, const std::optional<std::filesystem::path>&
   const StudySpec& s = plan.spec;
   const auto never = plan.out / ".not-a-run";  // a folder that is never written: planning a fresh run writes nothing
   std::vector<std::vector<StudyRun>> per_arm(s.arms.size());
+  std::vector<std::vector<ResolvedExperiment>> experiments(s.arms.size());
   for (std::size_t a = 0; a < s.arms.size(); ++a) {
     const StudyArm& arm = s.arms[a];
     for (int i = 0; i < s.runs; ++i) {
@@ -301,6 +313,16 @@ StudyPlan plan_study(StudySpec spec, const std::optional<std::filesystem::path>&
                        "--out", run.dir.string(),    "--quiet"};
         for (const auto& set : options.sets) run.command.insert(run.command.end(), {"--set", set});
       }
+      if (arm.from) {
+        const std::size_t src = *arm.from;
+        // Checked now, before any run: the arm's experiment must continue the source arm's of the same seed.
+        check_continuation(experiments[src][static_cast<std::size_t>(i)], experiment, registry,
+                           fmt::format("{}: arm '{}' from arm '{}'", arm.where, arm.name, s.arms[src].name));
+        run.after = static_cast<std::size_t>(i) * s.arms.size() + src;
+        if (run.state == StudyRun::State::Pending)
+          run.command.insert(run.command.end(), {"--from", per_arm[src][static_cast<std::size_t>(i)].dir.string()});
+      }
+      experiments[a].push_back(experiment);
       per_arm[a].push_back(std::move(run));
     }
   }

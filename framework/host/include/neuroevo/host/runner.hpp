@@ -35,6 +35,10 @@ struct RunOptions {
   std::optional<int> threads;                   // --threads
   std::optional<std::filesystem::path> out;     // --out
   std::optional<std::filesystem::path> resume;  // --resume DIR
+  // --from DIR: start from the finished run in DIR, which this config continues (more levels of the same run: a
+  // two-level SBB run from a one-level run of the same seed). The result is that of a run of this config from the
+  // start; DIR is only read.
+  std::optional<std::filesystem::path> from;
   std::optional<int> stop_after;                // stop as if interrupted once this many generations are done
 };
 
@@ -45,6 +49,8 @@ struct RunPlan {
   // Resuming with --set: the experiment the checkpoint was written with.
   std::optional<ResolvedExperiment> previous;
   bool resume = false;  // continue from the folder (its checkpoint, or a restart if it was killed before one)
+  // Start from this finished run's checkpoint (RunOptions::from); `previous` is the experiment it was made by.
+  std::optional<std::filesystem::path> from;
 };
 
 struct ExperimentPlan {
@@ -85,6 +91,12 @@ std::string run_identity(const ResolvedExperiment& resolved);
 // Whether a stored identity (a checkpoint's) names the same experiment as `resolved`: equal, or equal once the keys
 // the schemas gained since are added at their defaults (only keys `resolved` leaves at their default).
 bool identity_matches(const std::string& stored, const ResolvedExperiment& resolved);
+
+// Throws UsageError (naming `where`) unless a run of `next` can start from a finished run of `previous`: the same
+// experiment but for its name, the algorithm's name and the parameters the algorithm accepts to change on the way
+// (Algorithm::continue_from, e.g. more levels), with the algorithm's parameter keys the same.
+void check_continuation(const ResolvedExperiment& previous, const ResolvedExperiment& next, const Registry& registry,
+                        const std::string& where);
 
 // Restores an algorithm's and an evaluator's state from a checkpoint's JSON, which must have been written by a run of
 // `identity`; returns the generation it was written at. Throws UsageError for anything malformed (`--resume` and the

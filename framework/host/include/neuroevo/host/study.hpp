@@ -13,6 +13,9 @@
 //       label: SBB 0               # in the report and the figures (default: name)
 //       config: acrobot_swingup_sbb.yaml   # relative to the study file
 //       set: {algorithm.levels: 1}
+//       from: sbb0                 # optional: each run starts from the same seed's finished run of that (earlier)
+//                                  # arm, which this arm's experiment continues (`neuroevo run --from`): a two-level
+//                                  # SBB arm from a one-level one. The results are those of runs from the start.
 //   analysis:                      # read by the analysis step
 //     measures: [swing_up_steps]   # summary fields to describe and compare (default: see study_analyze.py)
 //     success: solved              # the summary field that says a run succeeded
@@ -43,6 +46,7 @@ struct StudyArm {
   std::string label;
   std::filesystem::path config;
   std::vector<std::string> sets;  // "section.key=value": the study's, then the arm's
+  std::optional<std::size_t> from;  // index of the arm whose finished runs this arm's runs start from
   std::string where;              // file:line of the arm's entry, for messages
 };
 
@@ -68,6 +72,8 @@ struct StudyRun {
   std::filesystem::path dir;
   enum class State { Pending, Partial, Done } state = State::Pending;
   std::vector<std::string> command;  // `neuroevo` arguments that make (or continue) the run, without --threads
+  // The run (index into StudyPlan::runs) that must be finished before this one starts (StudyArm::from).
+  std::optional<std::size_t> after;
 };
 
 struct StudyPlan {
