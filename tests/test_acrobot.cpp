@@ -224,42 +224,67 @@ TEST(AcrobotTask, BatchLanesMatchSingleEpisodes) {
 }
 
 TEST(AcrobotTask, VectorLanesEqualTheScalarReferenceBitForBit) {
-  // 13 lanes (a partial last vector register at any width) from random full states, random actions: after every
-  // decision each lane's state and reward terms are the scalar decide() and reward_terms() bit for bit.
-  const auto task =
-      make_task("acrobot_swingup", {{"velocity_rule", {"all", "test"}}, {"clip_velocity", {"true", "test"}}});
-  const auto& st = task.settings();
-  Rng rng(17);
-  std::vector<Point> starts;
-  for (int k = 0; k < 13; ++k)
-    starts.push_back({{rng.uniform(0, 2 * kPi), rng.uniform(-kPi, kPi), rng.normal(0, 3), rng.normal(0, 6)}});
-  auto batch = task.start(starts);
-  std::vector<State> ref;
-  for (const auto& p : starts)  // the task wraps a start's angles as it does after every decision
-    ref.push_back({wrap_0_2pi(p.values[0]), wrap_pi(p.values[1]), p.values[2], p.values[3]});
-  std::vector<int> steps(starts.size(), 0);
-  ActionBatch step = actions_of(std::vector<int>(starts.size()));
-  const std::vector<int>& actions = step.index;
-  std::array<double, 10> info{};
-  int compared = 0;
-  while (batch->any_active()) {
-    std::vector<std::uint8_t> was(batch->active().begin(), batch->active().end());
-    for (auto& a : step.index) a = static_cast<int>(rng.below(3));
-    batch->step(step);
-    for (std::size_t i = 0; i < starts.size(); ++i) {
-      if (was[i] == 0) continue;
-      ref[i] = decide(st.physics, ref[i], static_cast<double>(actions[i] - 1));
-      const auto r = reward_terms(st.region, st.duration, ref[i], ++steps[i], st.max_steps);
-      batch->info(static_cast<int>(i), info);
-      for (std::size_t j = 0; j < 4; ++j)
-        ASSERT_EQ(std::bit_cast<std::uint64_t>(info[j]), std::bit_cast<std::uint64_t>(ref[i][j])) << "lane " << i;
-      ASSERT_EQ(std::bit_cast<std::uint64_t>(batch->last_reward(static_cast<int>(i))),
-                std::bit_cast<std::uint64_t>(r.reward));
-      ASSERT_EQ(info[9] != 0.0, r.in_capture);
-      ++compared;
+  // 13 and 45 lanes (a partial last vector register at any width) from random full states, random actions: after
+  // every decision each lane's state and reward terms are the scalar decide() and reward_terms() bit for bit. In the
+  // 45, every third lane starts at rest in the capture region and, without torque, ends after its first decision,
+  // while the others end at 200 decisions or when captured: a third of every register's lanes end at once, and the
+  // running lanes move to other slots (lane compaction).
+  for (const int lanes : {13, 45}) {
+    const auto task =
+        make_task("acrobot_swingup", {{"velocity_rule", {"all", "test"}}, {"clip_velocity", {"true", "test"}}});
+    const auto& st = task.settings();
+    Rng rng(17);
+    std::vector<Point> starts;
+    for (int k = 0; k < lanes; ++k)
+      if (lanes > 13 && k % 3 == 0)
+        starts.push_back({{kPi / 2, 0.0, 0.0, 0.0}});
+      else
+        starts.push_back({{rng.uniform(0, 2 * kPi), rng.uniform(-kPi, kPi), rng.normal(0, 3), rng.normal(0, 6)}});
+    auto batch = task.start(starts);
+    std::vector<State> ref;
+    for (const auto& p : starts)  // the task wraps a start's angles as it does after every decision
+      ref.push_back({wrap_0_2pi(p.values[0]), wrap_pi(p.values[1]), p.values[2], p.values[3]});
+    std::vector<int> steps(starts.size(), 0);
+    std::vector<double> best(starts.size(), 0.0);
+    ActionBatch step = actions_of(std::vector<int>(starts.size()));
+    const std::vector<int>& actions = step.index;
+    std::array<double, 10> info{};
+    int compared = 0;
+    while (batch->any_active()) {
+      std::vector<std::uint8_t> was(batch->active().begin(), batch->active().end());
+      for (auto& a : step.index) a = static_cast<int>(rng.below(3));
+      if (lanes > 13)
+        for (std::size_t k = 0; k < starts.size(); k += 3)
+          step.index[k] = 1;  // no torque: the lane is captured at once
+      batch->step(step);
+      for (std::size_t i = 0; i < starts.size(); ++i) {
+        if (was[i] == 0) continue;
+        ref[i] = decide(st.physics, ref[i], static_cast<double>(actions[i] - 1));
+        const auto r = reward_terms(st.region, st.duration, ref[i], ++steps[i], st.max_steps);
+        batch->info(static_cast<int>(i), info);
+        for (std::size_t j = 0; j < 4; ++j) {
+          ASSERT_EQ(std::bit_cast<std::uint64_t>(info[j]), std::bit_cast<std::uint64_t>(ref[i][j])) << "lane " << i;
+          ASSERT_EQ(std::bit_cast<std::uint64_t>(
+                        batch->observations()(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j))),
+                    std::bit_cast<std::uint64_t>(ref[i][j]))
+              << "lane " << i;
+        }
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(batch->last_reward(static_cast<int>(i))),
+                  std::bit_cast<std::uint64_t>(r.reward));
+        ASSERT_EQ(info[9] != 0.0, r.in_capture);
+        best[i] = std::max(best[i], r.reward);  // G = max over the decisions (Eq. 5)
+        const Outcome o = batch->outcome(static_cast<int>(i));
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(o.fitness), std::bit_cast<std::uint64_t>(best[i])) << "lane " << i;
+        ASSERT_EQ(o.steps, steps[i]) << "lane " << i;
+        ASSERT_EQ(o.solved, r.in_capture) << "lane " << i;
+        ++compared;
+      }
+    }
+    EXPECT_GT(compared, 13 * 50);
+    if (lanes > 13) {
+      for (int k = 0; k < lanes; k += 3) EXPECT_EQ(steps[static_cast<std::size_t>(k)], 1) << "lane " << k;
     }
   }
-  EXPECT_GT(compared, 13 * 50);
 }
 
 TEST(AcrobotPoints, InitialSampleFollowsPpfAndIsUniformOtherwise) {

@@ -330,7 +330,8 @@ algorithm:
   point_population: 12
   point_gap: 3
 )");
-  const auto hsbb = dir.write("hsbb.yaml", "extends: sbb.yaml\nexperiment:\n  name: two_levels\nalgorithm:\n  name: hsbb\n");
+  const auto hsbb =
+      dir.write("hsbb.yaml", "extends: sbb.yaml\nexperiment:\n  name: two_levels\nalgorithm:\n  name: hsbb\n");
   const auto one = dir / "one", two = dir / "two", cont = dir / "cont";
   ASSERT_EQ(run_cli({"run", sbb.string(), "--out", one.string(), "--quiet"}).exit_code, 0);
   ASSERT_EQ(run_cli({"run", hsbb.string(), "--out", two.string(), "--quiet"}).exit_code, 0);

@@ -110,6 +110,21 @@ void Program::analyse() {
   }
   std::reverse(eff.begin(), eff.end());
   effective_ = std::move(eff);
+  // Forwards: a register read (as a source, or as the destination of an op that reads it) before any write sees
+  // its initial zero; so does R[0] when nothing writes it.
+  std::vector<std::uint8_t> written(static_cast<std::size_t>(registers_), 0), seen(written);
+  auto read = [&](std::uint8_t r) {
+    if (written[r] == 0) seen[r] = 1;
+  };
+  for (const Instruction& ins : effective_) {
+    if (!ins.from_input) read(ins.src);
+    if (reads_destination(ins.op)) read(ins.dst);
+    written[ins.dst] = 1;
+  }
+  read(0);
+  zeroed_.clear();
+  for (int r = 0; r < registers_; ++r)
+    if (seen[static_cast<std::size_t>(r)] != 0) zeroed_.push_back(static_cast<std::uint8_t>(r));
 }
 
 void Program::mutate(const Shape& shape, const MutationRates& rates, Rng& rng) {
@@ -196,8 +211,11 @@ void gather(const Observations& obs, std::span<const int> lanes, Scratch& scratc
 
 void execute_gathered(const Program& p, Scratch& scratch, std::span<double> out) {
   const std::size_t padded = scratch.padded;
-  scratch.registers.assign(static_cast<std::size_t>(p.registers()) * padded, 0.0);
+  // Only the registers whose zero can be read are cleared (Program::zeroed); the others are written first.
+  const std::size_t size = static_cast<std::size_t>(p.registers()) * padded;
+  if (scratch.registers.size() < size) scratch.registers.resize(size);
   double* r = scratch.registers.data();
+  for (const std::uint8_t z : p.zeroed()) std::fill_n(r + z * padded, padded, 0.0);
   const double* in = scratch.inputs.data();
   for (const auto& ins : p.effective()) {
     double* x = r + ins.dst * padded;

@@ -53,6 +53,9 @@ class Program {
   const std::vector<Instruction>& code() const { return code_; }
   // The instructions that can affect R[0], in execution order.
   const std::vector<Instruction>& effective() const { return effective_; }
+  // The registers whose initial zero the effective instructions can see (read before written, and R[0] if never
+  // written): the lockstep interpreter zeroes only these.
+  const std::vector<std::uint8_t>& zeroed() const { return zeroed_; }
   int registers() const { return registers_; }
 
   // SPEC §4 program mutation: delete (p_delete), insert (p_add), change one field of one instruction (p_mutate),
@@ -71,6 +74,7 @@ class Program {
   void analyse();  // recomputes effective_
   std::vector<Instruction> code_;
   std::vector<Instruction> effective_;
+  std::vector<std::uint8_t> zeroed_;
   int registers_ = 8;
 };
 

@@ -1,5 +1,6 @@
 #include "sbb/policy_tree.hpp"
 
+#include <algorithm>
 #include <map>
 #include <set>
 #include <sstream>
@@ -30,30 +31,42 @@ void PolicyTree::decide_lanes(const Node& node, int level, const Observations& o
                               std::span<int> actions, lgp::Scratch& scratch) const {
   if (lanes.empty()) return;
   const std::size_t n = lanes.size();
-  std::vector<double> best(n), bid(n);
-  std::vector<int> winner(n, 0);
+  // The bids' buffers are the thread's (a lower level reuses them once this one has routed its lanes).
+  thread_local std::vector<double> best, bid;
+  thread_local std::vector<int> winner;
+  best.resize(n);
+  bid.resize(n);
+  winner.assign(n, 0);
   lgp::gather(obs, lanes, scratch);
   for (std::size_t m = 0; m < node.members.size(); ++m) {
-    lgp::execute_gathered(node.members[m].program, scratch, m == 0 ? std::span<double>(best) : std::span<double>(bid));
+    lgp::execute_gathered(node.members[m].program, scratch,
+                          m == 0 ? std::span<double>(best.data(), n) : std::span<double>(bid.data(), n));
     if (m == 0) continue;
-    for (std::size_t i = 0; i < n; ++i)
-      if (bid[i] > best[i]) {  // strictly higher: ties go to the first symbiont in the host's order (SPEC §4)
-        best[i] = bid[i];
-        winner[i] = static_cast<int>(m);
-      }
+    const int mi = static_cast<int>(m);
+    for (std::size_t i = 0; i < n; ++i) {
+      // strictly higher: ties go to the first symbiont in the host's order (SPEC §4)
+      const bool higher = bid[i] > best[i];
+      best[i] = higher ? bid[i] : best[i];
+      winner[i] = higher ? mi : winner[i];
+    }
   }
   if (level == 0) {
     for (std::size_t i = 0; i < n; ++i)
       actions[static_cast<std::size_t>(lanes[i])] = node.members[static_cast<std::size_t>(winner[i])].action;
     return;
   }
-  // Meta actions: each lower host decides for the lanes routed to it.
-  std::map<int, std::vector<int>> routed;
-  for (std::size_t i = 0; i < n; ++i)
-    routed[node.members[static_cast<std::size_t>(winner[i])].action].push_back(lanes[i]);
+  // Meta actions: each lower host decides for the lanes routed to it, lower hosts in index order.
+  std::vector<std::pair<int, int>> routed(n);  // (lower host, lane)
+  for (std::size_t i = 0; i < n; ++i) routed[i] = {node.members[static_cast<std::size_t>(winner[i])].action, lanes[i]};
+  std::sort(routed.begin(), routed.end());
+  std::vector<int> group;
   const auto& lower = (*below_)[static_cast<std::size_t>(level - 1)];
-  for (const auto& [host, group] : routed)
+  for (std::size_t i = 0; i < n;) {
+    const int host = routed[i].first;
+    group.clear();
+    for (; i < n && routed[i].first == host; ++i) group.push_back(routed[i].second);
     decide_lanes(lower[static_cast<std::size_t>(host)], level - 1, obs, group, actions, scratch);
+  }
 }
 
 int PolicyTree::decide(std::span<const double> observation, std::vector<std::uint64_t>* path) const {

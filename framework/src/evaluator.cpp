@@ -131,21 +131,44 @@ void Evaluator::dispatch(std::span<const EpisodeWork> work) const {
 }
 
 void Evaluator::simulate(std::span<const EpisodeWork> work) const {
-  // The widest pieces go first and each piece is a task of its own, so that the threads finish close together.
+  for (const auto& piece : work)
+    if (piece.points.size() != piece.outcomes.size())
+      throw std::invalid_argument("Evaluator::simulate: a piece's outcomes differ in size from its points");
+  // Pieces, widest first, packed first-fit into bundles of at most batch_width_ lanes: one lockstep batch holds the
+  // episodes of several policies (run_together), so that narrow pieces (a swing-up host sees about 8 distinct points)
+  // fill the vector registers. Each bundle is a task of its own, widest first, so that the threads finish close
+  // together. Outcomes never depend on the packing.
   std::vector<std::size_t> order(work.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t x, std::size_t y) { return work[x].points.size() > work[y].points.size(); });
+  const auto width = static_cast<std::size_t>(batch_width_);
+  std::vector<std::vector<std::size_t>> bundles;
+  std::vector<std::size_t> room;
+  for (const std::size_t i : order) {
+    std::size_t b = 0;
+    while (b < bundles.size() && room[b] < work[i].points.size()) ++b;
+    if (b == bundles.size()) {
+      bundles.emplace_back();
+      room.push_back(std::max(width, work[i].points.size()));
+    }
+    bundles[b].push_back(i);
+    room[b] -= work[i].points.size();
+  }
   arena_->arena.execute([&] {
     tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, order.size(), 1),
+        tbb::blocked_range<std::size_t>(0, bundles.size(), 1),
         [&](const tbb::blocked_range<std::size_t>& range) {
-          for (std::size_t p = range.begin(); p != range.end(); ++p) {
-            const EpisodeWork& piece = work[order[p]];
-            if (piece.points.size() != piece.outcomes.size())
-              throw std::invalid_argument("Evaluator::simulate: a piece's outcomes differ in size from its points");
-            const auto got = run_episodes(task_, *piece.policy, piece.points, batch_width_);
-            std::copy(got.begin(), got.end(), piece.outcomes.begin());
+          for (std::size_t b = range.begin(); b != range.end(); ++b) {
+            std::vector<PolicyEpisodes> groups;
+            groups.reserve(bundles[b].size());
+            for (const std::size_t i : bundles[b]) groups.push_back({work[i].policy, work[i].points});
+            const auto got = run_together(task_, groups);
+            auto next = got.begin();
+            for (const std::size_t i : bundles[b]) {
+              std::copy_n(next, work[i].points.size(), work[i].outcomes.begin());
+              next += static_cast<std::ptrdiff_t>(work[i].points.size());
+            }
           }
         },
         tbb::simple_partitioner());

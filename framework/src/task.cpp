@@ -105,6 +105,55 @@ std::vector<Outcome> play_batch(const Policy& policy, EpisodeBatch& batch, const
   return outcomes;
 }
 
+std::vector<Outcome> run_together(const Task& task, std::span<const PolicyEpisodes> groups) {
+  std::vector<Point> points;
+  for (const auto& g : groups) points.insert(points.end(), g.points.begin(), g.points.end());
+  if (points.empty()) return {};
+  auto batch = task.start(points);
+  const ActionSpace space = task.action_space();
+  struct Member {
+    std::unique_ptr<Controller> controller;
+    ActionBatch actions;
+    Observations obs;
+    Eigen::Index first = 0, lanes = 0;
+  };
+  std::vector<Member> members;
+  members.reserve(groups.size());
+  Eigen::Index first = 0;
+  for (const auto& g : groups) {
+    const auto n = static_cast<Eigen::Index>(g.points.size());
+    if (n > 0)
+      members.push_back({g.policy->controller(static_cast<int>(n)), ActionBatch(space, static_cast<int>(n)),
+                         Observations(), first, n});
+    first += n;
+  }
+  ActionBatch all(space, batch->lanes());
+  const bool discrete = space.is_discrete();
+  while (batch->any_active()) {
+    const Observations& obs = batch->observations();
+    const auto active = batch->active();
+    const auto trial = batch->new_trial();
+    for (auto& m : members) {
+      const auto f = static_cast<std::size_t>(m.first), n = static_cast<std::size_t>(m.lanes);
+      const auto mine = active.subspan(f, n);
+      // A policy whose episodes have all ended is asked nothing more, as in a batch of its own.
+      if (std::none_of(mine.begin(), mine.end(), [](std::uint8_t a) { return a != 0; })) continue;
+      if (!trial.empty()) m.controller->flush(trial.subspan(f, n));
+      m.obs = obs.middleRows(m.first, m.lanes);
+      m.controller->act(m.obs, mine, m.actions);
+      if (discrete)
+        std::copy(m.actions.index.begin(), m.actions.index.end(), all.index.begin() + m.first);
+      else
+        all.values.middleRows(m.first, m.lanes) = m.actions.values;
+    }
+    batch->step(all);
+  }
+  std::vector<Outcome> outcomes;
+  outcomes.reserve(points.size());
+  for (int lane = 0; lane < batch->lanes(); ++lane) outcomes.push_back(batch->outcome(lane));
+  return outcomes;
+}
+
 bool solves_success_point(const Task& task, const Policy& policy) {
   const auto point = task.success_point();
   return point && run_episodes(task, policy, std::span<const Point>(&*point, 1)).front().solved;

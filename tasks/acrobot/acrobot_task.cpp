@@ -22,9 +22,12 @@ State start_state(const Point& p) {
   return {wrap_0_2pi(p.values[0]), 0.0, 0.0, 0.0};
 }
 
-// Episodes of one policy from many starts, advanced in lockstep. The state lives structure-of-arrays in columns padded
-// to a whole number of vector registers; each step runs the kernel (acrobot_kernel.hpp) over simd::kWidth lanes at a
-// time and keeps the old values of lanes that have ended.
+// Episodes from many starts, advanced in lockstep. The state lives structure-of-arrays in columns padded to a whole
+// number of vector registers; each step runs the kernel (acrobot_kernel.hpp) over simd::kWidth lanes at a time, skips
+// registers whose lanes have all ended and keeps the old values of ended lanes in the others. A lane's values sit in
+// its slot of the columns; when lanes end so that the running ones would fit in fewer registers, the running lanes
+// move to the first slots (their order kept), so the registers stay full (docs/performance.md, "Lane compaction").
+// Where a lane's values sit never changes them.
 class AcrobotBatch final : public EpisodeBatch {
  public:
   AcrobotBatch(const Settings& s, std::span<const Point> points)
@@ -36,11 +39,14 @@ class AcrobotBatch final : public EpisodeBatch {
         active_(points.size(), 1),
         steps_(points.size(), 0),
         solved_(points.size(), 0),
-        lanes_(kColumns * padded_, 0.0) {
+        slot_(points.size()),
+        lanes_(kColumns * padded_, 0.0),
+        moved_(kColumns * padded_, 0.0) {
     for (std::size_t i = 0; i < points.size(); ++i) {
       const State x = start_state(points[i]);
       for (std::size_t j = 0; j < 4; ++j) column(j)[i] = x[j];
       column(kLive)[i] = 1.0;
+      slot_[i] = i;
     }
     publish();
   }
@@ -55,30 +61,33 @@ class AcrobotBatch final : public EpisodeBatch {
     double* ts = column(kTs);
     for (std::size_t i = 0; i < active_.size(); ++i) {
       if (active_[i] == 0) continue;
-      tau[i] = kTorque[static_cast<std::size_t>(std::clamp(actions.index[i], 0, 2))];
-      ts[i] = static_cast<double>(steps_[i] + 1);
+      tau[slot_[i]] = kTorque[static_cast<std::size_t>(std::clamp(actions.index[i], 0, 2))];
+      ts[slot_[i]] = static_cast<double>(steps_[i] + 1);
     }
     for (std::size_t b = 0; b < padded_; b += simd::kWidth) advance<simd::Batch>(b);
     const double* capture = column(kCapture);
+    std::size_t running = 0;
     for (std::size_t i = 0; i < active_.size(); ++i) {
       if (active_[i] == 0) continue;
       const int t = ++steps_[i];
-      if (capture[i] != 0.0) {
+      if (capture[slot_[i]] != 0.0) {
         solved_[i] = 1;
         active_[i] = 0;
       } else if (t >= s_.max_steps) {
         active_[i] = 0;
       }
-      if (active_[i] == 0) column(kLive)[i] = 0.0;
+      if (active_[i] == 0) column(kLive)[slot_[i]] = 0.0;
+      running += active_[i];
     }
+    compact(running);
     publish();
   }
 
-  double last_reward(int lane) const override { return column(kReward)[static_cast<std::size_t>(lane)]; }
+  double last_reward(int lane) const override { return column(kReward)[slot_[static_cast<std::size_t>(lane)]]; }
 
   Outcome outcome(int lane) const override {
     const auto u = static_cast<std::size_t>(lane);
-    return {column(kBest)[u], solved_[u] != 0, steps_[u]};
+    return {column(kBest)[slot_[u]], solved_[u] != 0, steps_[u]};
   }
 
   std::vector<std::string> info_names() const override {
@@ -86,7 +95,7 @@ class AcrobotBatch final : public EpisodeBatch {
   }
 
   void info(int lane, std::span<double> out) const override {
-    const auto u = static_cast<std::size_t>(lane);
+    const auto u = slot_[static_cast<std::size_t>(lane)];
     const std::array<double, 10> v{column(0)[u],     column(1)[u],       column(2)[u],   column(3)[u],
                                    column(kTau)[u],  column(kFp)[u],     column(kFv)[u], column(kFd)[u],
                                    column(kBest)[u], column(kCapture)[u]};
@@ -124,10 +133,39 @@ class AcrobotBatch final : public EpisodeBatch {
     keep(kCapture, simd::select(r.in_capture, V(1.0), V(0.0)));
   }
 
-  // Observations are a lanes × 4 view of the state columns.
+  // Observations: lane i's row holds the state in its slot.
   void publish() {
-    for (Eigen::Index j = 0; j < 4; ++j)
-      obs_.col(j) = Eigen::Map<const Eigen::ArrayXd>(column(static_cast<std::size_t>(j)), n_);
+    for (Eigen::Index j = 0; j < 4; ++j) {
+      const double* c = column(static_cast<std::size_t>(j));
+      for (Eigen::Index i = 0; i < n_; ++i) obs_(i, j) = c[slot_[static_cast<std::size_t>(i)]];
+    }
+  }
+
+  // Moves the running lanes to the first slots (in slot order, the ended ones after them) when they would fit in
+  // fewer registers than they occupy now.
+  void compact(std::size_t running) {
+    const double* live = column(kLive);
+    std::size_t occupied = 0;
+    for (std::size_t b = 0; b < padded_; b += simd::kWidth)
+      occupied += std::any_of(live + b, live + b + simd::kWidth, [](double x) { return x > 0.0; }) ? 1 : 0;
+    if (occupied * simd::kWidth < running + simd::kWidth) return;  // already as few registers as can hold them
+    const auto n = static_cast<std::size_t>(n_);
+    std::vector<std::size_t> lane_at(n);  // slot → lane
+    for (std::size_t i = 0; i < n; ++i) lane_at[slot_[i]] = i;
+    std::vector<std::size_t> order;  // old slots in their new order: running lanes first
+    order.reserve(n);
+    for (std::size_t k = 0; k < n; ++k)
+      if (active_[lane_at[k]] != 0) order.push_back(k);
+    for (std::size_t k = 0; k < n; ++k)
+      if (active_[lane_at[k]] == 0) order.push_back(k);
+    for (std::size_t c = 0; c < kColumns; ++c) {
+      const double* from = column(c);
+      double* to = moved_.data() + c * padded_;
+      for (std::size_t k = 0; k < n; ++k) to[k] = from[order[k]];
+      std::copy(from + n, from + padded_, to + n);  // the padding slots stay as they are
+    }
+    lanes_.swap(moved_);
+    for (std::size_t k = 0; k < n; ++k) slot_[lane_at[order[k]]] = k;
   }
 
   const Settings& s_;
@@ -138,7 +176,9 @@ class AcrobotBatch final : public EpisodeBatch {
   std::vector<std::uint8_t> active_;
   std::vector<int> steps_;
   std::vector<std::uint8_t> solved_;
+  std::vector<std::size_t> slot_;  // lane → its slot in the columns
   std::vector<double> lanes_;
+  std::vector<double> moved_;  // the columns' next layout while lanes move
 };
 
 }  // namespace

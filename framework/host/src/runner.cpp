@@ -272,8 +272,8 @@ class SingleRun {
                                        folder.string(), folder.string()));
         check_continuation(*previous_, resolved_, registry_, folder.string());
         if (!algorithm_->continue_from(previous_->algorithm))
-          throw UsageError(fmt::format("{}: algorithm '{}' cannot continue this run", folder.string(),
-                                       resolved_.algorithm_name));
+          throw UsageError(
+              fmt::format("{}: algorithm '{}' cannot continue this run", folder.string(), resolved_.algorithm_name));
       } else if (changed) {
         auto before = identity_json(*previous_), now = identity_json(resolved_);
         before.erase("algorithm_params");
@@ -471,9 +471,8 @@ ExperimentConfig source_config(const std::filesystem::path& dir) {
   if (!cp.is_object() || !cp.contains("config") || !cp.at("config").is_string())
     throw UsageError(fmt::format("{}: corrupt checkpoint: no config", cp_file.string()));
   if (!cp.value("finished", false))
-    throw UsageError(
-        fmt::format("--from {}: the run has not finished (continue it with --resume {} first)", dir.string(),
-                    dir.string()));
+    throw UsageError(fmt::format("--from {}: the run has not finished (continue it with --resume {} first)",
+                                 dir.string(), dir.string()));
   return parse_experiment_config(cp.at("config").get<std::string>(), cp_file);
 }
 
@@ -547,8 +546,7 @@ ExperimentPlan plan_experiment(const RunOptions& options, const Registry& regist
     throw UsageError(fmt::format("--resume {} with --set: continue the runs one by one (--resume {}/run-000 ...)",
                                  plan.out.string(), plan.out.string()));
   if (options.from) {
-    if (plan.several)
-      throw UsageError("--from: experiment.runs must be 1 (a run starts from one finished run)");
+    if (plan.several) throw UsageError("--from: experiment.runs must be 1 (a run starts from one finished run)");
     if (std::filesystem::weakly_canonical(*options.from) == std::filesystem::weakly_canonical(plan.out))
       throw UsageError(fmt::format("--from {}: give another --out for the new run", options.from->string()));
     check_continuation(*resolved_previous, plan.config, registry, options.from->string());

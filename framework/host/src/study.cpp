@@ -237,7 +237,8 @@ StudySpec load_study(const std::filesystem::path& file) {
     if (node["set"]) r.sets(node["set"], what + ".set", arm.sets);
     if (node["from"]) {
       const std::string source = r.text(node["from"], what + ".from");
-      const auto it = std::find_if(spec.arms.begin(), spec.arms.end(), [&](const StudyArm& a) { return a.name == source; });
+      const auto it =
+          std::find_if(spec.arms.begin(), spec.arms.end(), [&](const StudyArm& a) { return a.name == source; });
       if (it == spec.arms.end())
         r.fail(node["from"], what + ".from",
                fmt::format("'{}' is not an arm listed before this one (an arm starts from an earlier arm's runs)",

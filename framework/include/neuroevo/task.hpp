@@ -164,6 +164,17 @@ class Task {
 // Plays an open batch to its end with a fresh controller of `policy` acting in `space`; the outcomes of its lanes.
 std::vector<Outcome> play_batch(const Policy& policy, EpisodeBatch& batch, const ActionSpace& space);
 
+// The episodes of one policy within a batch shared with other policies (run_together).
+struct PolicyEpisodes {
+  const Policy* policy = nullptr;
+  std::span<const Point> points;
+};
+
+// Plays the episodes of several policies in one lockstep batch (their points one after another): each policy's
+// controller sees only its own lanes, so every outcome is the one a batch of that policy alone gives (tasks never let
+// lanes interact), while the vector registers fill with the lanes of all of them. The outcomes in order.
+std::vector<Outcome> run_together(const Task& task, std::span<const PolicyEpisodes> groups);
+
 // Runs `policy` on each point (a lockstep batch, chunked to `batch_width` lanes) and returns the outcomes in order.
 std::vector<Outcome> run_episodes(const Task& task, const Policy& policy, std::span<const Point> points,
                                   int batch_width = 64);

@@ -39,7 +39,7 @@ struct RunOptions {
   // two-level SBB run from a one-level run of the same seed). The result is that of a run of this config from the
   // start; DIR is only read.
   std::optional<std::filesystem::path> from;
-  std::optional<int> stop_after;                // stop as if interrupted once this many generations are done
+  std::optional<int> stop_after;  // stop as if interrupted once this many generations are done
 };
 
 // One run: its folder and its fully resolved experiment (runs = 1, its own seed).

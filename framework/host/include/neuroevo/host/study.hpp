@@ -45,9 +45,9 @@ struct StudyArm {
   std::string name;
   std::string label;
   std::filesystem::path config;
-  std::vector<std::string> sets;  // "section.key=value": the study's, then the arm's
+  std::vector<std::string> sets;    // "section.key=value": the study's, then the arm's
   std::optional<std::size_t> from;  // index of the arm whose finished runs this arm's runs start from
-  std::string where;              // file:line of the arm's entry, for messages
+  std::string where;                // file:line of the arm's entry, for messages
 };
 
 struct StudySpec {
