@@ -147,13 +147,31 @@ MaskOf<V> is_finite(const V& x) {
   return (x - x) == V(0.0);
 }
 
-// Shifts of bit patterns by 52 (the width of a double's mantissa field). The batch form shifts by a vector of counts:
+// Shifts of bit patterns by 52 (the width of a double's mantissa field), and the few others the kernels need. The batch form shifts by a vector of counts:
 // GCC 12's immediate-count AVX-512 shift intrinsics trip -Wuninitialized inside its own headers (GCC PR 105593).
 inline std::uint64_t shift_left_52(std::uint64_t b) {
   return b << 52;
 }
 inline Bits shift_left_52(const Bits& b) {
   return b << Bits(52);
+}
+inline std::uint64_t shift_left_62(std::uint64_t b) {
+  return b << 62;
+}
+inline Bits shift_left_62(const Bits& b) {
+  return b << Bits(62);
+}
+inline std::uint64_t shift_left_63(std::uint64_t b) {
+  return b << 63;
+}
+inline Bits shift_left_63(const Bits& b) {
+  return b << Bits(63);
+}
+inline std::uint64_t shift_right_1(std::uint64_t b) {
+  return b >> 1;
+}
+inline Bits shift_right_1(const Bits& b) {
+  return b >> Bits(1);
 }
 inline std::uint64_t shift_right_52(std::uint64_t b) {
   return b >> 52;

@@ -27,9 +27,12 @@ void sincos(const V& x, V& sin_out, V& cos_out) {
   constexpr double kPio2_1 = 1.57079632673412561417e+00;
   constexpr double kPio2_2 = 6.07710050630396597660e-11;
   constexpr double kPio2_2t = 2.02226624879595063154e-21;
+  constexpr double kRound = 6755399441055744.0;  // 1.5·2^52: k = (x·2/π + kRound) − kRound rounds to even
+  using B = simd::BitsOf<V>;
   const auto in_domain = simd::abs(x) <= V(1e6);
   const V xs = select(in_domain, x, V(0.0));
-  const V k = simd::round_even(xs * V(kTwoOverPi));
+  const V shifted = xs * V(kTwoOverPi) + V(kRound);
+  const V k = shifted - V(kRound);
   const V r = ((xs - k * V(kPio2_1)) - k * V(kPio2_2)) - k * V(kPio2_2t);
 
   // fdlibm __kernel_sin / __kernel_cos on [−π/4, π/4].
@@ -48,16 +51,18 @@ void sincos(const V& x, V& sin_out, V& cos_out) {
   const V w = V(1.0) - hz;
   const V c = w + (((V(1.0) - w) - hz) + z * pc);
 
-  // Quadrant q = k mod 4: (sin, cos) = (s, c), (c, −s), (−s, −c), (−c, s).
-  const V k4 = simd::round_even(k * V(0.25) - V(0.375));  // floor(k / 4)
-  const V q = k - V(4.0) * k4;
-  const auto odd = simd::either(q == V(1.0), q == V(3.0));
+  // Quadrant q = k mod 4, read from the low bits of `shifted` (whose mantissa holds 2^51 + k): (sin, cos) = (s, c),
+  // (c, −s), (−s, −c), (−c, s). The sign flips are XORs of the sign bit, as simd::neg is.
+  const B q = simd::to_bits(shifted) & B(3);
+  const auto odd = simd::from_bits(simd::shift_left_62(q & B(1))) > V(1.0);  // bit 62 alone is 2.0
   const V sv = select(odd, c, s);
   const V cv = select(odd, s, c);
+  const B sin_sign = simd::shift_left_62(q & B(2));                          // q ≥ 2
+  const B cos_sign = simd::shift_left_63((q ^ simd::shift_right_1(q)) & B(1));  // q = 1 or 2
   const V nan(std::numeric_limits<double>::quiet_NaN());
   // sin(±0) = ±0 (the polynomial's z·r term would turn −0 into +0).
-  sin_out = select(in_domain, select(x == V(0.0), x, select(q >= V(2.0), simd::neg(sv), sv)), nan);
-  cos_out = select(in_domain, select(simd::either(q == V(1.0), q == V(2.0)), simd::neg(cv), cv), nan);
+  sin_out = select(in_domain, select(x == V(0.0), x, simd::from_bits(simd::to_bits(sv) ^ sin_sign)), nan);
+  cos_out = select(in_domain, simd::from_bits(simd::to_bits(cv) ^ cos_sign), nan);
 }
 
 template <class V>
