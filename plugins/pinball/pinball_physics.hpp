@@ -191,43 +191,57 @@ struct Decision {
   bool goal = false;
 };
 
-// PinBall.step: one decision.
-inline Decision decide(const Table& t, const Physics& ph, Ball& b, int action) {
+// The pieces of PinBall.step, shared by `decide` (the scalar reference) and the lockstep kernel's per-lane fallback
+// (pinball_kernel.hpp), so both run the same operations.
+
+// Sub-step 0: the thrust of `action` (Ball.addImpulse), then each component clipped to ±velocity_clip.
+inline void push(const Physics& ph, Ball& b, int action) {
+  const double xc = action == 0 ? 1.0 : action == 2 ? -1.0 : 0.0;
+  const double yc = action == 1 ? 1.0 : action == 3 ? -1.0 : 0.0;
+  b.v.x += xc * ph.thrust;
+  b.v.y += yc * ph.thrust;
+  b.v.x = std::min(std::max(b.v.x, -ph.velocity_clip), ph.velocity_clip);
+  b.v.y = std::min(std::max(b.v.y, -ph.velocity_clip), ph.velocity_clip);
+}
+
+// Ball.step: radius / 20 per sub-step, whatever the sub-step count.
+inline void move(Ball& b, double r) {
+  b.p.x += b.v.x * r / 20.0;
+  b.p.y += b.v.y * r / 20.0;
+}
+
+// A sub-step's obstacles, in file order: with one polygon hit v becomes its effect (and on the `last` sub-step the
+// ball moves once more), with two or more v = −v. Returns the number of polygons hit; with none, nothing changes.
+inline int bounce(const Table& t, Ball& b, bool last) {
   const double r = t.ball_radius;
-  auto move = [&] {
-    b.p.x += b.v.x * r / 20.0;  // Ball.step: radius / 20 per sub-step, whatever the sub-step count
-    b.p.y += b.v.y * r / 20.0;
-  };
-  for (int j = 0; j < ph.substeps; ++j) {
-    if (j == 0) {
-      const double xc = action == 0 ? 1.0 : action == 2 ? -1.0 : 0.0;
-      const double yc = action == 1 ? 1.0 : action == 3 ? -1.0 : 0.0;
-      b.v.x += xc * ph.thrust;
-      b.v.y += yc * ph.thrust;
-      b.v.x = std::min(std::max(b.v.x, -ph.velocity_clip), ph.velocity_clip);
-      b.v.y = std::min(std::max(b.v.y, -ph.velocity_clip), ph.velocity_clip);
+  int collisions = 0;
+  Vec sum;
+  for (const Polygon& poly : t.polygons) {
+    Vec effect;
+    if (collide(poly, b, r, effect)) {
+      sum = sum + effect;
+      ++collisions;
     }
-    move();
-    int collisions = 0;
-    Vec sum;
-    for (const Polygon& poly : t.polygons) {
-      Vec effect;
-      if (collide(poly, b, r, effect)) {
-        sum = sum + effect;
-        ++collisions;
-      }
-    }
-    if (collisions == 1) {
-      b.v = sum;
-      if (j == ph.substeps - 1) move();
-    } else if (collisions > 1) {
-      b.v = {-b.v.x, -b.v.y};
-    }
-    const Vec d = b.p - t.target;
-    if (std::sqrt(dot(d, d)) < t.target_radius) return {kGoalReward, true};  // Target.collision: no drag, no bounds
   }
+  if (collisions == 1) {
+    b.v = sum;
+    if (last) move(b, r);
+  } else if (collisions > 1) {
+    b.v = {-b.v.x, -b.v.y};
+  }
+  return collisions;
+}
+
+// Target.collision: the centre strictly within the target's radius.
+inline bool in_target(const Table& t, const Ball& b) {
+  const Vec d = b.p - t.target;
+  return std::sqrt(dot(d, d)) < t.target_radius;
+}
+
+// After the sub-steps of a decision that missed the target: drag, then PinBall.checkBounds (a centre outside the unit
+// square is put back and, in the Java, stopped).
+inline void finish(const Physics& ph, Ball& b) {
   b.v = b.v * ph.drag;
-  // PinBall.checkBounds: a centre outside the unit square is put back (and, in the Java, stopped).
   auto put = [&](double& coord, double value) {
     coord = value;
     if (ph.bounds_stop) b.v = {0.0, 0.0};
@@ -240,6 +254,17 @@ inline Decision decide(const Table& t, const Physics& ph, Ball& b, int action) {
     put(b.p.y, 0.95);
   else if (b.p.y < 0.0)
     put(b.p.y, 0.05);
+}
+
+// PinBall.step: one decision (the scalar reference).
+inline Decision decide(const Table& t, const Physics& ph, Ball& b, int action) {
+  for (int j = 0; j < ph.substeps; ++j) {
+    if (j == 0) push(ph, b, action);
+    move(b, t.ball_radius);
+    bounce(t, b, j == ph.substeps - 1);
+    if (in_target(t, b)) return {kGoalReward, true};  // no drag, no bounds
+  }
+  finish(ph, b);
   return {action == 4 ? kNoneReward : kThrustReward, false};
 }
 
