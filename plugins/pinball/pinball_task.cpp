@@ -11,6 +11,7 @@
 #include "neuroevo/errors.hpp"
 #include "neuroevo/plugin.hpp"
 #include "neuroevo/trajectory.hpp"
+#include "pinball_kernel.hpp"
 #include "pinball_physics.hpp"
 #include "pinball_tables.hpp"
 
@@ -52,20 +53,30 @@ double near_fitness(double closest) {
   return 0.5 * std::max(0.0, 1.0 - closest / std::sqrt(2.0));
 }
 
+// Episodes from many starts in lockstep: the balls in structure-of-arrays columns padded to whole vector registers,
+// one decision of simd::kWidth lanes at a time by the kernel (pinball_kernel.hpp: the same bits as pinball::decide);
+// lanes that have ended keep their values, and a register whose lanes have all ended is skipped.
 class PinballBatch final : public EpisodeBatch {
  public:
-  PinballBatch(const Settings& s, const Table& table, std::span<const Point> points)
+  PinballBatch(const Settings& s, const kernel::Plan& plan, std::span<const Point> points)
       : s_(s),
-        t_(table),
+        k_(plan),
+        padded_((points.size() + simd::kWidth - 1) / simd::kWidth * simd::kWidth),
         obs_(static_cast<Eigen::Index>(points.size()), 4),
         active_(points.size(), 1),
-        lanes_(points.size()) {
+        lanes_(points.size()),
+        columns_(kColumns * padded_, 0.0) {
     for (std::size_t i = 0; i < points.size(); ++i) {
       const auto& v = points[i].values;
+      column(kX)[i] = v.at(0);
+      column(kY)[i] = v.at(1);
+      if (v.size() == 4) {
+        column(kVx)[i] = v[2];
+        column(kVy)[i] = v[3];
+      }
+      column(kLive)[i] = 1.0;
       Lane& l = lanes_[i];
-      l.ball.p = {v.at(0), v.at(1)};
-      if (v.size() == 4) l.ball.v = {v[2], v[3]};
-      l.closest = distance(l.ball);
+      l.closest = distance(i);
       l.fitness = near_fitness(l.closest);
       observe(i);
     }
@@ -76,22 +87,32 @@ class PinballBatch final : public EpisodeBatch {
   std::span<const std::uint8_t> active() const override { return active_; }
 
   void step(const ActionBatch& actions) override {
+    double* act = column(kAction);
+    for (std::size_t i = 0; i < lanes_.size(); ++i) {
+      if (active_[i] == 0) continue;
+      lanes_[i].action = std::clamp(actions.index[i], 0, kActions - 1);
+      act[i] = static_cast<double>(lanes_[i].action);
+    }
+    for (std::size_t b = 0; b < padded_; b += simd::kWidth) advance<simd::Batch>(b);
+    const double* goal = column(kGoal);
     for (std::size_t i = 0; i < lanes_.size(); ++i) {
       if (active_[i] == 0) continue;
       Lane& l = lanes_[i];
-      l.action = std::clamp(actions.index[i], 0, kActions - 1);
-      const Decision d = decide(t_, s_.physics, l.ball, l.action);
+      const double reward = goal[i] != 0.0 ? kGoalReward : l.action == 4 ? kNoneReward : kThrustReward;
       ++l.steps;
-      l.reward = d.reward;
-      l.ret += d.reward;
-      l.closest = std::min(l.closest, distance(l.ball));
-      if (d.goal) {
+      l.reward = reward;
+      l.ret += reward;
+      l.closest = std::min(l.closest, distance(i));
+      if (goal[i] != 0.0) {
         l.goal = true;
         l.fitness = goal_fitness(l.steps, s_.max_steps);
       } else {
         l.fitness = near_fitness(l.closest);
       }
-      if (l.goal || l.steps >= s_.max_steps) active_[i] = 0;
+      if (l.goal || l.steps >= s_.max_steps) {
+        active_[i] = 0;
+        column(kLive)[i] = 0.0;
+      }
       observe(i);
     }
   }
@@ -105,44 +126,67 @@ class PinballBatch final : public EpisodeBatch {
     return {"x", "y", "xdot", "ydot", "action", "reward", "return", "fitness", "goal"};
   }
   void info(int lane, std::span<double> out) const override {
-    const Lane& l = lanes_[static_cast<std::size_t>(lane)];
-    const std::array<double, 9> v{l.ball.p.x, l.ball.p.y, l.ball.v.x, l.ball.v.y,        static_cast<double>(l.action),
-                                  l.reward,   l.ret,      l.fitness,  l.goal ? 1.0 : 0.0};
+    const auto u = static_cast<std::size_t>(lane);
+    const Lane& l = lanes_[u];
+    const std::array<double, 9> v{
+        column(kX)[u], column(kY)[u], column(kVx)[u], column(kVy)[u],    static_cast<double>(l.action),
+        l.reward,      l.ret,         l.fitness,      l.goal ? 1.0 : 0.0};
     std::copy_n(v.begin(), std::min(out.size(), v.size()), out.begin());
   }
 
  private:
   struct Lane {
-    Ball ball;
     int steps = 0, action = 4;
     double reward = 0.0, ret = 0.0, closest = 0.0, fitness = 0.0;
     bool goal = false;
   };
+  // Columns: the ball (x, y, ẋ, ẏ), the action as a number, liveness, and whether the last decision reached the
+  // target.
+  enum Column : std::size_t { kX, kY, kVx, kVy, kAction, kLive, kGoal, kColumns };
+  double* column(std::size_t c) { return columns_.data() + c * padded_; }
+  const double* column(std::size_t c) const { return columns_.data() + c * padded_; }
 
-  double distance(const Ball& b) const {
-    const Vec d = b.p - t_.target;
+  template <class V>
+  void advance(std::size_t b) {
+    const auto live = simd::load<V>(column(kLive) + b) > V(0.0);
+    if (!simd::any(live)) return;
+    kernel::Balls<V> balls{simd::load<V>(column(kX) + b), simd::load<V>(column(kY) + b), simd::load<V>(column(kVx) + b),
+                           simd::load<V>(column(kVy) + b)};
+    const auto goal = kernel::decide_lanes(k_, balls, simd::load<V>(column(kAction) + b), live, near_);
+    simd::store(column(kX) + b, balls.px);
+    simd::store(column(kY) + b, balls.py);
+    simd::store(column(kVx) + b, balls.vx);
+    simd::store(column(kVy) + b, balls.vy);
+    simd::store(column(kGoal) + b, simd::select(goal, V(1.0), V(0.0)));
+  }
+
+  double distance(std::size_t i) const {
+    const Vec d = Vec{column(kX)[i], column(kY)[i]} - k_.table.target;
     return std::sqrt(dot(d, d));
   }
   // PinBallState.getDescriptor: x, y and the velocities mapped from [−1, 1] to [0, 1].
   void observe(std::size_t i) {
     const auto r = static_cast<Eigen::Index>(i);
-    const Ball& b = lanes_[i].ball;
-    obs_(r, 0) = b.p.x;
-    obs_(r, 1) = b.p.y;
-    obs_(r, 2) = (b.v.x + 1.0) / 2.0;
-    obs_(r, 3) = (b.v.y + 1.0) / 2.0;
+    obs_(r, 0) = column(kX)[i];
+    obs_(r, 1) = column(kY)[i];
+    obs_(r, 2) = (column(kVx)[i] + 1.0) / 2.0;
+    obs_(r, 3) = (column(kVy)[i] + 1.0) / 2.0;
   }
 
   const Settings& s_;
-  const Table& t_;
+  const kernel::Plan& k_;
+  std::size_t padded_;
   Observations obs_;
   std::vector<std::uint8_t> active_;
   std::vector<Lane> lanes_;
+  std::vector<double> columns_;
+  std::vector<kernel::Near> near_;  // the kernel's scratch
 };
 
 class PinballTask final : public Task, public Starts {
  public:
-  explicit PinballTask(Settings s) : s_(std::move(s)), table_(load_table(s_.table)) {
+  explicit PinballTask(Settings s)
+      : s_(std::move(s)), table_(load_table(s_.table)), plan_(kernel::make_plan(table_, s_.physics)) {
     for (const Vec& p : table_.starts)
       if (!is_free(table_, p))
         throw UsageError(fmt::format("pinball: the table's start ({}, {}) is not in free space", p.x, p.y));
@@ -162,7 +206,7 @@ class PinballTask final : public Task, public Starts {
   int max_steps() const override { return s_.max_steps; }
   std::unique_ptr<EpisodeBatch> start(std::span<const Point> points) const override {
     for (const auto& p : points) check_point(p);
-    return std::make_unique<PinballBatch>(s_, table_, points);
+    return std::make_unique<PinballBatch>(s_, plan_, points);
   }
 
   const Starts* starts() const override { return this; }
@@ -224,6 +268,7 @@ class PinballTask final : public Task, public Starts {
  private:
   Settings s_;
   pinball::Table table_;
+  kernel::Plan plan_;
   std::vector<Point> grid_;
 };
 
