@@ -2,7 +2,8 @@
 //   BM_TruckScalarStep/N    the truck kernel's scalar reference (truck_kernel.hpp, V = double), lane after lane
 //   BM_TruckKernelStep/N    the same kernel on simd::Batch, simd::kWidth lanes at a time (the same bits)
 //   BM_TruckBatchStep/N     the loaded plug-in's EpisodeBatch::step on N lanes (kernel + bookkeeping)
-//   BM_PinballBatchStep/N   the pinball plug-in's EpisodeBatch::step (scalar collision tests) on the simple table
+//   BM_PinballBatchStep/N   the pinball plug-in's EpisodeBatch::step on N lanes (lockstep kernel, pinball_kernel.hpp)
+//                           on the simple table; BM_PinballHardBatchStep/N the same on the hard table
 // The plug-ins are loaded from build/plugins as `neuroevo` loads them.
 #include <benchmark/benchmark.h>
 
@@ -99,6 +100,16 @@ void run_batch(benchmark::State& state, const Task& task, const std::vector<Poin
   per_decision(state, decisions);
 }
 
+// Pinball from the table's start, every lane pushing one way for 7 decisions, then the next (lane i starts at
+// action i mod 5).
+static void pinball_batch(benchmark::State& state, const Task& table, std::vector<double> start) {
+  const auto lanes = static_cast<int>(state.range(0));
+  const std::vector<Point> starts(static_cast<std::size_t>(lanes), Point{std::move(start)});
+  run_batch(state, table, starts, [&](ActionBatch& actions, std::int64_t t) {
+    for (int i = 0; i < lanes; ++i) actions.index[static_cast<std::size_t>(i)] = static_cast<int>((t / 7 + i) % 5);
+  });
+}
+
 static void BM_TruckBatchStep(benchmark::State& state) {
   const auto truck = task("truck_reversal");
   const auto lanes = static_cast<int>(state.range(0));
@@ -113,11 +124,14 @@ BENCHMARK(BM_TruckBatchStep)->Arg(1)->Arg(64);
 
 static void BM_PinballBatchStep(benchmark::State& state) {
   const auto table = task("pinball");
-  const auto lanes = static_cast<int>(state.range(0));
-  const std::vector<Point> starts(static_cast<std::size_t>(lanes), Point{{0.2, 0.9}});
-  run_batch(state, *table, starts, [&](ActionBatch& actions, std::int64_t t) {
-    for (int i = 0; i < lanes; ++i) actions.index[static_cast<std::size_t>(i)] = static_cast<int>((t / 7 + i) % 5);
-  });
+  pinball_batch(state, *table, {0.2, 0.9});
 }
 BENCHMARK(BM_PinballBatchStep)->Arg(1)->Arg(64);
+
+static void BM_PinballHardBatchStep(benchmark::State& state) {
+  const auto& e = plugins().task("pinball");
+  const auto table = e.create(e.schema.resolve({{"table", {"hard", "bench"}}}, "pinball"));
+  pinball_batch(state, *table, {0.055, 0.95});
+}
+BENCHMARK(BM_PinballHardBatchStep)->Arg(64);
 BENCHMARK_MAIN();

@@ -93,7 +93,15 @@ class PinballBatch final : public EpisodeBatch {
       lanes_[i].action = std::clamp(actions.index[i], 0, kActions - 1);
       act[i] = static_cast<double>(lanes_[i].action);
     }
-    for (std::size_t b = 0; b < padded_; b += simd::kWidth) advance<simd::Batch>(b);
+    // A register with one running lane is cheaper lane by lane (the same bits either way).
+    const double* live = column(kLive);
+    for (std::size_t b = 0; b < padded_; b += simd::kWidth) {
+      const std::size_t running = static_cast<std::size_t>(std::count(live + b, live + b + simd::kWidth, 1.0));
+      if (running == 1)
+        advance<double>(static_cast<std::size_t>(std::find(live + b, live + b + simd::kWidth, 1.0) - live));
+      else if (running > 1)
+        advance<simd::Batch>(b);
+    }
     const double* goal = column(kGoal);
     for (std::size_t i = 0; i < lanes_.size(); ++i) {
       if (active_[i] == 0) continue;
@@ -146,8 +154,10 @@ class PinballBatch final : public EpisodeBatch {
   double* column(std::size_t c) { return columns_.data() + c * padded_; }
   const double* column(std::size_t c) const { return columns_.data() + c * padded_; }
 
+  // One decision of the register at lane b (V = simd::Batch) or of lane b alone (V = double). Out of line: with both
+  // kernels inlined into step() the 64-lane benchmark ran about a quarter slower (code layout).
   template <class V>
-  void advance(std::size_t b) {
+  [[gnu::noinline]] void advance(std::size_t b) {
     const auto live = simd::load<V>(column(kLive) + b) > V(0.0);
     if (!simd::any(live)) return;
     kernel::Balls<V> balls{simd::load<V>(column(kX) + b), simd::load<V>(column(kY) + b), simd::load<V>(column(kVx) + b),
