@@ -2,7 +2,9 @@
 // Konidaris & Barto's (2009) Pinball, decision by decision as Konidaris's Java original does it (PinBall.step,
 // Ball, PolygonObstacle, Target in package PinBallDomain; a copy lives in schrum2/MM-NEAT, src/PinBallDomain/). Where
 // the ports differ (dotRL's Pinball.cs, rlpy's Pinball.py) the Java is the default and the port's behaviour a switch
-// (README.md). Scalar code: the collision tests branch per lane, so a lockstep vector kernel would not pay.
+// (README.md). This is the scalar reference, one ball at a time (`decide`); batches run pinball_kernel.hpp, which
+// vectorises everything but the collision response — the lanes a conservative vector filter flags as possibly touching
+// an edge take `bounce` below, lane by lane — and gives the same bits for every lane (tests/test_pinball.cpp).
 #include <algorithm>
 #include <cmath>
 #include <numbers>
