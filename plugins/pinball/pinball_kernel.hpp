@@ -2,16 +2,17 @@
 // Pinball decisions in lockstep: `decide_lanes` runs one decision (pinball::decide, PinBall.step) on simd::kWidth
 // balls at once (V = simd::Batch) or on one (V = double), with the same bits as pinball::decide for every lane.
 //
-// The thrust, the clip, the 20 moves, the target test, the drag and the bounds check are the same IEEE operations
+// The thrust, the clip, the moves, the target test, the drag and the bounds check are the same IEEE operations
 // as pinball::decide, as masked lane arithmetic. The collision test is where lanes differ: an obstacle's response
 // needs atan2, cos and sin (libm) and branches per edge. It is done in two steps:
 //
 //  1. A filter, vectorised, that may answer "this lane might touch an edge in this sub-step" when it does not, but
 //     never the reverse. Once per decision it keeps the edges any lane of the block can reach at all (within
-//     r + T + 2δ of where it starts, T bounding how far it can travel in the decision); then every sub-step tests the
-//     lanes against the kept edges only (within r + 2δ). Both tests are division-free bounds: the rectangle of
-//     half-width R around the segment (|cross| ≤ R·|e|, −R·|e| ≤ (p − a)·e ≤ |e|² + R·|e|), which holds the set of
-//     points within R of it.
+//     r + T + 2δ of where it starts, T bounding how far it can travel in the decision; polygons by their bounding box
+//     first), each with the first sub-step at which a lane moving at most its bound per move could be within r of it;
+//     then every sub-step tests the lanes against the kept edges due (within r + 2δ). The edge tests are
+//     division-free bounds: the rectangle of half-width R around the segment (|cross| ≤ R·|e|,
+//     −R·|e| ≤ (p − a)·e ≤ |e|² + R·|e|), which holds the set of points within R of it.
 //  2. For each lane the filter flags, `pinball::bounce` (the reference's own scalar code) for that sub-step.
 //
 // A lane the filter does not flag has no edge within r + δ, so the reference's test, `dot(d, d) <= r*r` on the
@@ -19,7 +20,7 @@
 // sub-step — which is what the kernel does. The slack δ exceeds every rounding error involved: S bounds the size of
 // every coordinate in the decision (1 + the table's largest |coordinate| + |p| + T); each of the ≤ n + 1 moves rounds
 // the position by at most S·2⁻⁵³, and the reference's and the filter's distance computations (a few operations on
-// magnitudes ≤ 2S) err by a few S·2⁻⁵³; δ = (n + 20)·S·10⁻¹⁴ is over 100 times their sum. T bounds the path by the
+// magnitudes ≤ 2S) err by a few S·2⁻⁵³; δ = (n + 20)·S·10⁻¹⁴ is about 100 times their sum. T bounds the path by the
 // L1 speed (|ẋ| + |ẏ|, at least the speed; a bounce keeps the speed to a few ulp, so ×(1 + 10⁻⁹)). Lanes outside
 // the range the bound was worked out for (|x|, |y| ≤ 10⁶, which only a start point can break) and tables outside it
 // (a coordinate beyond 10⁶, an edge whose |e|² is below 10⁻¹⁰⁰ without being a repeated point) are flagged in every
@@ -192,7 +193,8 @@ simd::MaskOf<V> decide_lanes(const Plan& k, Balls<V>& s, const V& action, simd::
         const V apart = simd::max(simd::abs(across), simd::max(simd::neg(along), along - V(g.ee))) / V(g.len);
         const V moves = (apart - gap) / stride;
         const V first = simd::select(close, simd::select(moves >= V(0.0), moves, V(0.0)), never);
-        const double from = std::floor(lowest(first)) - 2.0;  // the sub-step after `from + 1` moves, less one
+        // Sub-step j has made j + 1 moves: due from sub-step ⌈first⌉ − 1, and one earlier for the roundings.
+        const double from = std::floor(lowest(first)) - 2.0;
         if (from < static_cast<double>(n)) near.push_back({e, from > 0.0 ? static_cast<int>(from) : 0});
       }
     }
