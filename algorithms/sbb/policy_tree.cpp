@@ -31,40 +31,42 @@ void PolicyTree::decide_lanes(const Node& node, int level, const Observations& o
                               std::span<int> actions, lgp::Scratch& scratch) const {
   if (lanes.empty()) return;
   const std::size_t n = lanes.size();
-  // The bids' buffers are the thread's (a lower level reuses them once this one has routed its lanes).
-  thread_local std::vector<double> best, bid;
-  thread_local std::vector<int> winner;
+  // The bids' buffers are the thread's (a lower level reuses them once this one has routed its lanes). The winner's
+  // index is kept as a double beside the best bid, so that the comparison loop is one of equal-width lanes.
+  thread_local std::vector<double> best, bid, winner;
   best.resize(n);
   bid.resize(n);
-  winner.assign(n, 0);
+  winner.assign(n, 0.0);
   lgp::gather(obs, lanes, scratch);
   for (std::size_t m = 0; m < node.members.size(); ++m) {
     lgp::execute_gathered(node.members[m].program, scratch,
                           m == 0 ? std::span<double>(best.data(), n) : std::span<double>(bid.data(), n));
     if (m == 0) continue;
-    const int mi = static_cast<int>(m);
+    const auto index = static_cast<double>(m);
     for (std::size_t i = 0; i < n; ++i) {
       // strictly higher: ties go to the first symbiont in the host's order (SPEC §4)
       const bool higher = bid[i] > best[i];
       best[i] = higher ? bid[i] : best[i];
-      winner[i] = higher ? mi : winner[i];
+      winner[i] = higher ? index : winner[i];
     }
   }
+  auto action_of = [&](std::size_t i) { return node.members[static_cast<std::size_t>(winner[i])].action; };
   if (level == 0) {
-    for (std::size_t i = 0; i < n; ++i)
-      actions[static_cast<std::size_t>(lanes[i])] = node.members[static_cast<std::size_t>(winner[i])].action;
+    for (std::size_t i = 0; i < n; ++i) actions[static_cast<std::size_t>(lanes[i])] = action_of(i);
     return;
   }
-  // Meta actions: each lower host decides for the lanes routed to it, lower hosts in index order.
-  std::vector<std::pair<int, int>> routed(n);  // (lower host, lane)
-  for (std::size_t i = 0; i < n; ++i) routed[i] = {node.members[static_cast<std::size_t>(winner[i])].action, lanes[i]};
-  std::sort(routed.begin(), routed.end());
+  // Meta actions: each lower host decides for the lanes routed to it, lower hosts in index order, lanes in order.
+  std::vector<int> hosts(n);
+  for (std::size_t i = 0; i < n; ++i) hosts[i] = action_of(i);
+  std::vector<int> distinct = hosts;
+  std::sort(distinct.begin(), distinct.end());
+  distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
   std::vector<int> group;
   const auto& lower = (*below_)[static_cast<std::size_t>(level - 1)];
-  for (std::size_t i = 0; i < n;) {
-    const int host = routed[i].first;
+  for (const int host : distinct) {
     group.clear();
-    for (; i < n && routed[i].first == host; ++i) group.push_back(routed[i].second);
+    for (std::size_t i = 0; i < n; ++i)
+      if (hosts[i] == host) group.push_back(lanes[i]);
     decide_lanes(lower[static_cast<std::size_t>(host)], level - 1, obs, group, actions, scratch);
   }
 }
