@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 #include "neuroevo/errors.hpp"
@@ -19,7 +20,8 @@ class NeatController final : public Controller {
         state_(net.new_batch(static_cast<std::size_t>(lanes))),
         input_(static_cast<std::size_t>(net.inputs()) * state_.padded, 0.0),
         output_(static_cast<std::size_t>(net.outputs()) * state_.padded, 0.0),
-        running_(static_cast<std::size_t>(lanes), 1) {}
+        running_(static_cast<std::size_t>(lanes), 1),
+        last_input_(input_.size(), 0.0) {}
 
   void flush(std::span<const std::uint8_t> lanes) override {
     bool any = false, all = true;
@@ -31,6 +33,7 @@ class NeatController final : public Controller {
     if (!any) return;
     if (all && single_.empty()) {
       net_.reset(state_);
+      settled_ = false;
       return;
     }
     if (single_.empty()) split();
@@ -66,7 +69,19 @@ class NeatController final : public Controller {
       for (std::size_t j = 0; j < n_in; ++j)
         for (std::size_t lane = 0; lane < state_.lanes; ++lane)
           input_[j * state_.padded + lane] = obs(static_cast<Eigen::Index>(lane), static_cast<Eigen::Index>(j));
+      // A decision is a function of the state (activations and active flags) and the inputs alone. When the last
+      // one left the state as it found it and the inputs are the same again, this one would compute the same bits
+      // again: the outputs stay as they are (XOR holds each pattern for `hold` decisions; a feed-forward network
+      // settles after its depth).
+      const bool same = same_bits(input_, last_input_);
+      if (same && settled_) return;
+      if (same) {
+        before_ = state_.activation;
+        before_active_ = state_.active;
+      }
       net_.activate_batch(state_, input_.data(), output_.data());
+      settled_ = same && same_bits(state_.activation, before_) && state_.active == before_active_;
+      if (!same) last_input_.swap(input_);  // input_ is refilled before it is read again
       return;
     }
     std::vector<double> in(n_in), got(static_cast<std::size_t>(net_.outputs()));
@@ -87,6 +102,9 @@ class NeatController final : public Controller {
     }
   }
   double out(std::size_t k, std::size_t lane) const { return output_[k * state_.padded + lane]; }
+  static bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+  }
 
   const Network& net_;
   Network::BatchState state_;
@@ -94,6 +112,12 @@ class NeatController final : public Controller {
   std::vector<double> output_;
   std::vector<std::uint8_t> running_;   // the lanes active at the last decision
   std::vector<Network::State> single_;  // per-lane states once the lanes left lockstep; empty before
+  // Lockstep: the inputs of the last decision, and whether it changed nothing (then the same inputs give the same
+  // outputs without a pass).
+  std::vector<double> last_input_;
+  bool settled_ = false;
+  std::vector<double> before_;
+  std::vector<std::uint8_t> before_active_;
 };
 
 }  // namespace

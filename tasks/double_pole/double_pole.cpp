@@ -1,4 +1,5 @@
 #include "double_pole/double_pole.hpp"
+#include "double_pole/double_pole_kernel.hpp"
 
 #include <algorithm>
 #include <array>
@@ -13,44 +14,27 @@
 
 namespace neuroevo::double_pole {
 
+namespace {
+
+kernel::StateV<double> lanes_of(const State& s) {
+  return {s[0], s[1], s[2], s[3], s[4], s[5]};
+}
+State state_of(const kernel::StateV<double>& s) {
+  return {s.x, s.dx, s.th1, s.dth1, s.th2, s.dth2};
+}
+
+}  // namespace
+
 State derivatives(const Physics& p, const State& s, double force) {
-  // NEAT 1.2.1 CartPole::step (Wieland's equations with pole friction).
-  const double c1 = std::cos(s[2]), s1 = std::sin(s[2]), c2 = std::cos(s[4]), s2 = std::sin(s[4]);
-  const double gs1 = p.gravity * s1, gs2 = p.gravity * s2;
-  const double ml1 = p.pole1_half_length * p.pole1_mass, ml2 = p.pole2_half_length * p.pole2_mass;
-  const double t1 = p.pole_friction * s[3] / ml1, t2 = p.pole_friction * s[5] / ml2;
-  const double f1 = ml1 * s[3] * s[3] * s1 + 0.75 * p.pole1_mass * c1 * (t1 + gs1);
-  const double f2 = ml2 * s[5] * s[5] * s2 + 0.75 * p.pole2_mass * c2 * (t2 + gs2);
-  const double m1 = p.pole1_mass * (1.0 - 0.75 * c1 * c1);
-  const double m2 = p.pole2_mass * (1.0 - 0.75 * c2 * c2);
-  const double xacc = (force + f1 + f2) / (m1 + m2 + p.cart_mass);
-  const double a1 = -0.75 * (xacc * c1 + gs1 + t1) / p.pole1_half_length;
-  const double a2 = -0.75 * (xacc * c2 + gs2 + t2) / p.pole2_half_length;
-  return {s[1], xacc, s[3], a1, s[5], a2};
+  return state_of(kernel::derivatives(kernel::Coefficients(p), lanes_of(s), force));
 }
 
 State decide(const Physics& p, const State& s, double output) {
-  const double force = (output - 0.5) * p.force_magnitude * 2.0;
-  State x = s;
-  for (int i = 0; i < 2; ++i) {
-    auto add = [](const State& a, const State& d, double k) {
-      State r;
-      for (std::size_t j = 0; j < 6; ++j) r[j] = a[j] + k * d[j];
-      return r;
-    };
-    const double h = p.tau;
-    const State k1 = derivatives(p, x, force);
-    const State k2 = derivatives(p, add(x, k1, h / 2), force);
-    const State k3 = derivatives(p, add(x, k2, h / 2), force);
-    const State k4 = derivatives(p, add(x, k3, h), force);
-    for (std::size_t j = 0; j < 6; ++j) x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
-  }
-  return x;
+  return state_of(kernel::decide(kernel::Coefficients(p), lanes_of(s), output));
 }
 
 bool failed(const State& s) {
-  constexpr double thirty_six_degrees = 0.628329;
-  return std::abs(s[0]) > 2.4 || std::abs(s[2]) > thirty_six_degrees || std::abs(s[4]) > thirty_six_degrees;
+  return kernel::failed(lanes_of(s));
 }
 
 namespace {
@@ -72,14 +56,20 @@ double gruau_fitness(int balanced, double jiggle) {
 
 constexpr std::size_t kJiggleWindow = 100;
 
+// The lanes' states are kept structure-of-arrays (one column per quantity, padded to whole vector registers), and a
+// decision runs the kernel across simd::kWidth lanes at a time; a register holding a single running lane takes the
+// scalar kernel (the same bits either way). Finished lanes keep their last state.
 class PoleBatch final : public EpisodeBatch {
  public:
   PoleBatch(const Physics& p, bool velocities, Scoring scoring, int max_steps, std::span<const Point> points)
-      : p_(p),
+      : k_(p),
         velocities_(velocities),
         scoring_(scoring),
         max_steps_(max_steps),
-        state_(points.size()),
+        lanes_(points.size()),
+        padded_((points.size() + simd::kWidth - 1) / simd::kWidth * simd::kWidth),
+        columns_(6 * padded_, 0.0),
+        output_(padded_, 0.0),
         obs_(static_cast<Eigen::Index>(points.size()), velocities ? 6 : 3),
         active_(points.size(), 1),
         steps_(points.size(), 0),
@@ -87,30 +77,49 @@ class PoleBatch final : public EpisodeBatch {
         jiggle_(scoring == Scoring::Gruau ? points.size() : 0) {
     for (std::size_t i = 0; i < points.size(); ++i) {
       const auto& v = points[i].values;
-      state_[i] = {0, 0, 0, 0, 0, 0};
-      std::copy_n(v.begin(), std::min<std::size_t>(v.size(), 6), state_[i].begin());
+      for (std::size_t j = 0; j < std::min<std::size_t>(v.size(), 6); ++j) column(j)[i] = v[j];
       observe(i);
     }
   }
-  int lanes() const override { return static_cast<int>(state_.size()); }
+  int lanes() const override { return static_cast<int>(lanes_); }
   const Observations& observations() const override { return obs_; }
   std::span<const std::uint8_t> active() const override { return active_; }
   void step(const ActionBatch& actions) override {
     const Observations& outputs = actions.values;
-    for (std::size_t i = 0; i < state_.size(); ++i) {
+    for (std::size_t i = 0; i < lanes_; ++i)
+      if (active_[i] != 0) output_[i] = std::clamp(outputs(static_cast<Eigen::Index>(i), 0), 0.0, 1.0);
+    for (std::size_t first = 0; first < lanes_; first += simd::kWidth) {
+      const std::size_t end = std::min(first + simd::kWidth, lanes_);
+      std::size_t running = 0, one = first;
+      for (std::size_t i = first; i < end; ++i)
+        if (active_[i] != 0) {
+          ++running;
+          one = i;
+        }
+      if (running == 0) continue;
+      if (running == 1) {
+        store(one, kernel::decide(k_, load<double>(one), output_[one]));
+        continue;
+      }
+      const auto next = kernel::decide(k_, load<simd::Batch>(first), simd::load<simd::Batch>(output_.data() + first));
+      alignas(simd::Batch::arch_type::alignment()) double got[6][simd::kWidth];
+      const simd::Batch* parts[6] = {&next.x, &next.dx, &next.th1, &next.dth1, &next.th2, &next.dth2};
+      for (std::size_t j = 0; j < 6; ++j) parts[j]->store_aligned(got[j]);
+      for (std::size_t i = first; i < end; ++i)
+        if (active_[i] != 0)
+          for (std::size_t j = 0; j < 6; ++j) column(j)[i] = got[j][i - first];
+    }
+    for (std::size_t i = 0; i < lanes_; ++i) {
       if (active_[i] == 0) continue;
-      state_[i] = decide(p_, state_[i], std::clamp(outputs(static_cast<Eigen::Index>(i), 0), 0.0, 1.0));
       observe(i);
-      if (failed(state_[i])) {
+      if (kernel::failed(load<double>(i))) {
         active_[i] = 0;
         last_[i] = 0.0;
         continue;
       }
-      if (scoring_ == Scoring::Gruau) {
-        const auto& s = state_[i];
+      if (scoring_ == Scoring::Gruau)
         jiggle_[i][static_cast<std::size_t>(steps_[i]) % kJiggleWindow] =
-            std::abs(s[0]) + std::abs(s[1]) + std::abs(s[2]) + std::abs(s[3]);
-      }
+            std::abs(column(0)[i]) + std::abs(column(1)[i]) + std::abs(column(2)[i]) + std::abs(column(3)[i]);
       ++steps_[i];
       last_[i] = 1.0 / max_steps_;
       if (steps_[i] >= max_steps_) active_[i] = 0;
@@ -127,25 +136,41 @@ class PoleBatch final : public EpisodeBatch {
   }
   std::vector<std::string> info_names() const override { return {"x", "dx", "theta1", "dtheta1", "theta2", "dtheta2"}; }
   void info(int lane, std::span<double> out) const override {
-    std::copy_n(state_[static_cast<std::size_t>(lane)].begin(), std::min<std::size_t>(out.size(), 6), out.begin());
+    for (std::size_t j = 0; j < std::min<std::size_t>(out.size(), 6); ++j)
+      out[j] = column(j)[static_cast<std::size_t>(lane)];
   }
 
  private:
+  double* column(std::size_t j) { return columns_.data() + j * padded_; }
+  const double* column(std::size_t j) const { return columns_.data() + j * padded_; }
+  // Lanes i … i + width_of<V> − 1 of the state columns.
+  template <class V>
+  kernel::StateV<V> load(std::size_t i) const {
+    return {simd::load<V>(column(0) + i), simd::load<V>(column(1) + i), simd::load<V>(column(2) + i),
+            simd::load<V>(column(3) + i), simd::load<V>(column(4) + i), simd::load<V>(column(5) + i)};
+  }
+  void store(std::size_t i, const kernel::StateV<double>& s) {
+    column(0)[i] = s.x;
+    column(1)[i] = s.dx;
+    column(2)[i] = s.th1;
+    column(3)[i] = s.dth1;
+    column(4)[i] = s.th2;
+    column(5)[i] = s.dth2;
+  }
   void observe(std::size_t i) {
-    const auto& s = state_[i];
     const auto r = static_cast<Eigen::Index>(i);
     if (!velocities_) {  // NEAT 1.2.1's non-Markov inputs: positions only
-      obs_(r, 0) = s[0] / 4.8;
-      obs_(r, 1) = s[2] / 0.52;
-      obs_(r, 2) = s[4] / 0.52;
+      obs_(r, 0) = column(0)[i] / 4.8;
+      obs_(r, 1) = column(2)[i] / 0.52;
+      obs_(r, 2) = column(4)[i] / 0.52;
       return;
     }
-    obs_(r, 0) = s[0] / 4.8;
-    obs_(r, 1) = s[1] / 2.0;
-    obs_(r, 2) = s[2] / 0.52;
-    obs_(r, 3) = s[3] / 2.0;
-    obs_(r, 4) = s[4] / 0.52;
-    obs_(r, 5) = s[5] / 2.0;
+    obs_(r, 0) = column(0)[i] / 4.8;
+    obs_(r, 1) = column(1)[i] / 2.0;
+    obs_(r, 2) = column(2)[i] / 0.52;
+    obs_(r, 3) = column(3)[i] / 2.0;
+    obs_(r, 4) = column(4)[i] / 0.52;
+    obs_(r, 5) = column(5)[i] / 2.0;
   }
   // J over the last (up to) 100 balanced states, oldest first.
   double jiggle(std::size_t i) const {
@@ -155,11 +180,13 @@ class PoleBatch final : public EpisodeBatch {
     for (std::size_t k = n - count; k < n; ++k) sum += jiggle_[i][k % kJiggleWindow];
     return sum;
   }
-  Physics p_;
+  kernel::Coefficients k_;
   bool velocities_;
   Scoring scoring_;
   int max_steps_;
-  std::vector<State> state_;
+  std::size_t lanes_, padded_;
+  std::vector<double> columns_;  // x, ẋ, θ1, θ̇1, θ2, θ̇2: 6 columns of padded_ lanes
+  std::vector<double> output_;   // this decision's clamped outputs, padded_
   Observations obs_;
   std::vector<std::uint8_t> active_;
   std::vector<int> steps_;
