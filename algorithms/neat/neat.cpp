@@ -392,6 +392,7 @@ GenerationReport Neat::run_generation(RunContext& ctx, int generation) {
     }
   }
   champion_ = population_[best].policy;
+  champion_id_ = population_[best].id;
   champion_fitness_ = population_[best].fitness;
   if (champion_fitness_ > highest_fitness_) {
     highest_fitness_ = champion_fitness_;
@@ -413,6 +414,13 @@ std::vector<std::shared_ptr<const Policy>> Neat::population() const {
   policies.reserve(population_.size());
   for (const auto& o : population_) policies.push_back(o.policy);
   return policies;
+}
+
+std::vector<std::uint64_t> Neat::population_ids() const {
+  std::vector<std::uint64_t> ids;
+  ids.reserve(population_.size());
+  for (const auto& o : population_) ids.push_back(o.id);
+  return ids;
 }
 
 nlohmann::json Neat::save_state() const {
@@ -470,6 +478,7 @@ void Neat::load_state(const nlohmann::json& state, RunContext& ctx) {
   }
   if (static_cast<int>(population_.size()) != s_.population) throw UsageError("neat checkpoint: wrong population size");
   champion_.reset();
+  champion_id_.reset();
   // A checkpoint is written after a generation, so it always names a champion.
   champion_ = std::make_shared<const NeatPolicy>(NeatPolicy::load(state.at("champion")));
   if (champion_->observation_size() != ctx.task.observation_size() || !champion_->supports(ctx.task.action_space()))

@@ -77,6 +77,8 @@ class Neat final : public Algorithm {
   int planned_generations() const override { return s_.generations; }
   const Policy& champion() const override { return *champion_; }
   std::vector<std::shared_ptr<const Policy>> population() const override;  // every genome
+  std::vector<std::uint64_t> population_ids() const override;
+  std::optional<std::uint64_t> champion_id() const override { return champion_id_; }
   double champion_fitness() const override { return champion_fitness_; }
   nlohmann::json save_state() const override;
   void load_state(const nlohmann::json& state, RunContext& ctx) override;
@@ -104,6 +106,7 @@ class Neat final : public Algorithm {
   double highest_fitness_ = 0.0;
   int highest_last_changed_ = 0;
   std::shared_ptr<const NeatPolicy> champion_;
+  std::optional<std::uint64_t> champion_id_;  // the champion's evaluator id (unknown after load_state)
   double champion_fitness_ = 0.0;
   bool solved_ = false;    // stop_when_solved: a genome solved the task's success point
   bool breeding_ = false;  // inside breed(): a species founded now is novel

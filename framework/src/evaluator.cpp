@@ -108,17 +108,50 @@ OutcomeTable Evaluator::evaluate(std::span<const Candidate> candidates, std::spa
 }
 
 std::vector<Outcome> Evaluator::judge(std::span<const Policy* const> policies, std::span<const Point> points) const {
+  return judge(policies, points, {});
+}
+
+std::vector<Outcome> Evaluator::judge(std::span<const Policy* const> policies, std::span<const Point> points,
+                                      std::span<const std::uint64_t> ids) const {
+  if (!ids.empty() && ids.size() != policies.size())
+    throw std::invalid_argument("Evaluator::judge: as many ids as policies, or none");
   std::vector<Outcome> outcomes(policies.size() * points.size());
   const auto width = static_cast<std::size_t>(batch_width_);
   std::vector<EpisodeWork> work;
   const std::span<Outcome> out(outcomes);
-  for (std::size_t i = 0; i < policies.size(); ++i)
-    for (std::size_t first = 0; first < points.size(); first += width) {
-      const std::size_t lanes = std::min(width, points.size() - first);
-      work.push_back(
-          {policies[i], points.subspan(first, lanes), out.subspan(i * points.size() + first, lanes), std::nullopt});
+  // Per policy with a cache: the points it has no outcome for, and where those outcomes go.
+  std::vector<std::vector<Point>> missing(policies.size());
+  std::vector<std::vector<Outcome>> found(policies.size());
+  std::vector<std::vector<std::size_t>> slots(policies.size());
+  for (std::size_t i = 0; i < policies.size(); ++i) {
+    const auto cached = ids.empty() ? cache_.end() : cache_.find(ids[i]);
+    if (cached == cache_.end()) {
+      for (std::size_t first = 0; first < points.size(); first += width) {
+        const std::size_t lanes = std::min(width, points.size() - first);
+        work.push_back(
+            {policies[i], points.subspan(first, lanes), out.subspan(i * points.size() + first, lanes), std::nullopt});
+      }
+      continue;
     }
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      if (const auto hit = cached->second.by_value.find(points[k]); hit != cached->second.by_value.end()) {
+        outcomes[i * points.size() + k] = hit->second;
+      } else {
+        missing[i].push_back(points[k]);
+        slots[i].push_back(i * points.size() + k);
+      }
+    }
+    found[i].resize(missing[i].size());
+    const std::span<const Point> all(missing[i]);
+    const std::span<Outcome> got(found[i]);
+    for (std::size_t first = 0; first < all.size(); first += width) {
+      const std::size_t lanes = std::min(width, all.size() - first);
+      work.push_back({policies[i], all.subspan(first, lanes), got.subspan(first, lanes), std::nullopt});
+    }
+  }
   dispatch(work);
+  for (std::size_t i = 0; i < policies.size(); ++i)
+    for (std::size_t j = 0; j < slots[i].size(); ++j) outcomes[slots[i][j]] = found[i][j];
   return outcomes;
 }
 

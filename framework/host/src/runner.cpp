@@ -272,8 +272,8 @@ class SingleRun {
                                        folder.string(), folder.string()));
         check_continuation(*previous_, resolved_, registry_, folder.string());
         if (!algorithm_->continue_from(previous_->algorithm))
-          throw UsageError(fmt::format("{}: algorithm '{}' cannot continue this run", folder.string(),
-                                       resolved_.algorithm_name));
+          throw UsageError(
+              fmt::format("{}: algorithm '{}' cannot continue this run", folder.string(), resolved_.algorithm_name));
       } else if (changed) {
         auto before = identity_json(*previous_), now = identity_json(resolved_);
         before.erase("algorithm_params");
@@ -320,7 +320,10 @@ class SingleRun {
   // The counted test points the champion solves (diagnostic episodes: not in the counts, never used for selection).
   int champion_test_solved() const {
     const Policy* champion = &algorithm_->champion();
-    const auto outcomes = evaluator_.judge(std::span<const Policy* const>(&champion, 1), tests_.points);
+    const auto id = algorithm_->champion_id();
+    const auto outcomes =
+        evaluator_.judge(std::span<const Policy* const>(&champion, 1), tests_.points,
+                         id ? std::span<const std::uint64_t>(&*id, 1) : std::span<const std::uint64_t>());
     int solved = 0;
     for (std::size_t k = 0; k < outcomes.size(); ++k) solved += (outcomes[k].solved && tests_.counts[k] != 0) ? 1 : 0;
     return solved;
@@ -338,7 +341,9 @@ class SingleRun {
     std::vector<const Policy*> policies;
     policies.reserve(members.size());
     for (const auto& m : members) policies.push_back(m.get());
-    const auto outcomes = evaluator_.judge(policies, tests_.points);
+    auto ids = algorithm_->population_ids();
+    if (ids.size() != policies.size()) ids.clear();
+    const auto outcomes = evaluator_.judge(policies, tests_.points, ids);
     const std::size_t n = tests_.points.size();
     std::vector<int> solved_by(n, 0);
     long total = 0;
@@ -471,9 +476,8 @@ ExperimentConfig source_config(const std::filesystem::path& dir) {
   if (!cp.is_object() || !cp.contains("config") || !cp.at("config").is_string())
     throw UsageError(fmt::format("{}: corrupt checkpoint: no config", cp_file.string()));
   if (!cp.value("finished", false))
-    throw UsageError(
-        fmt::format("--from {}: the run has not finished (continue it with --resume {} first)", dir.string(),
-                    dir.string()));
+    throw UsageError(fmt::format("--from {}: the run has not finished (continue it with --resume {} first)",
+                                 dir.string(), dir.string()));
   return parse_experiment_config(cp.at("config").get<std::string>(), cp_file);
 }
 
@@ -547,8 +551,7 @@ ExperimentPlan plan_experiment(const RunOptions& options, const Registry& regist
     throw UsageError(fmt::format("--resume {} with --set: continue the runs one by one (--resume {}/run-000 ...)",
                                  plan.out.string(), plan.out.string()));
   if (options.from) {
-    if (plan.several)
-      throw UsageError("--from: experiment.runs must be 1 (a run starts from one finished run)");
+    if (plan.several) throw UsageError("--from: experiment.runs must be 1 (a run starts from one finished run)");
     if (std::filesystem::weakly_canonical(*options.from) == std::filesystem::weakly_canonical(plan.out))
       throw UsageError(fmt::format("--from {}: give another --out for the new run", options.from->string()));
     check_continuation(*resolved_previous, plan.config, registry, options.from->string());

@@ -4,6 +4,7 @@
 // Rng::stream(seed, {...g...}), so a resumed run continues exactly as an uninterrupted one.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -44,6 +45,11 @@ class Algorithm {
   // The policies of the current population (every host, genome, ...), judged on the task's test set after training
   // for the population's generalization figures. Empty for an algorithm without a population.
   virtual std::vector<std::shared_ptr<const Policy>> population() const { return {}; }
+  // The evaluator ids under which population() (in the same order) and the champion were evaluated, if the algorithm
+  // knows them (empty / nullopt otherwise): the test after training then takes the outcomes the evaluator already
+  // holds for them instead of replaying those episodes (Evaluator::judge; the same outcomes).
+  virtual std::vector<std::uint64_t> population_ids() const { return {}; }
+  virtual std::optional<std::uint64_t> champion_id() const { return std::nullopt; }
   virtual double champion_fitness() const = 0;
   virtual nlohmann::json save_state() const = 0;
   virtual void load_state(const nlohmann::json& state, RunContext& ctx) = 0;

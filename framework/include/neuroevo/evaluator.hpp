@@ -92,6 +92,11 @@ class Evaluator {
   // in parallel within this evaluator's threads, in lockstep batches. Never counted and never cached; the result is
   // policy-major (outcomes[i * points.size() + k] for policy i on point k) and the same at any thread count.
   std::vector<Outcome> judge(std::span<const Policy* const> policies, std::span<const Point> points) const;
+  // The same, where policy i was evaluated under ids[i] (ids empty: none was): an outcome this evaluator holds for
+  // that id and point value is taken instead of replaying its episode, which would give the same outcome (an episode
+  // depends only on the policy, the point and the task). Still never counted.
+  std::vector<Outcome> judge(std::span<const Policy* const> policies, std::span<const Point> points,
+                             std::span<const std::uint64_t> ids) const;
 
   // Runs the pieces on this evaluator's threads (widest first, one task per piece), whatever the backend.
   void simulate(std::span<const EpisodeWork> work) const;
