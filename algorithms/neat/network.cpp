@@ -125,7 +125,8 @@ bool Network::activate(State& s, std::span<const double> input, std::span<double
 Network::BatchState Network::new_batch(std::size_t lanes) const {
   BatchState s;
   s.lanes = lanes;
-  s.padded = (lanes + simd::kWidth - 1) / simd::kWidth * simd::kWidth;
+  // One lane runs the scalar path (the same bits) without padding.
+  s.padded = lanes <= 1 ? lanes : (lanes + simd::kWidth - 1) / simd::kWidth * simd::kWidth;
   s.activation.assign(types_.size() * s.padded, 0.0);
   s.active.assign(types_.size(), 0);
   s.sum.assign(types_.size() * s.padded, 0.0);
@@ -139,6 +140,9 @@ void Network::reset(BatchState& s) const {
 }
 
 bool Network::activate_batch(BatchState& s, const double* input, double* output) const {
+  if (s.padded % simd::kWidth != 0)
+    return propagate<double>(s.activation.data(), s.active.data(), s.sum.data(), s.reached.data(), s.padded, input,
+                             output);
   return propagate<simd::Batch>(s.activation.data(), s.active.data(), s.sum.data(), s.reached.data(), s.padded, input,
                                 output);
 }

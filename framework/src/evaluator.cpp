@@ -1,5 +1,7 @@
 #include "neuroevo/evaluator.hpp"
 #include "neuroevo/json_int.hpp"
+#include "neuroevo/policy.hpp"
+#include "neuroevo/simd.hpp"
 
 #include <algorithm>
 #include <set>
@@ -163,22 +165,107 @@ void Evaluator::dispatch(std::span<const EpisodeWork> work) const {
     simulate(work);
 }
 
+namespace {
+
+// The pieces' episodes in one lockstep batch of the task, lanes in piece order, each piece's policy with a controller
+// of its own over its own lanes. Lanes never interact (a batch's width never changes a result), and each controller
+// sees exactly the observations, active lanes and new trials the piece's own batch would show it, so every outcome
+// is the one run_episodes gives for its piece alone.
+void play_together(const Task& task, std::span<const EpisodeWork* const> pieces) {
+  std::vector<Point> points;
+  for (const EpisodeWork* w : pieces) points.insert(points.end(), w->points.begin(), w->points.end());
+  const ActionSpace space = task.action_space();
+  const auto batch = task.start(points);
+  struct Seat {
+    std::size_t first, lanes;
+    std::unique_ptr<Controller> controller;
+    ActionBatch actions;
+    Observations observations;
+  };
+  std::vector<Seat> seats;
+  seats.reserve(pieces.size());
+  std::size_t first = 0;
+  for (const EpisodeWork* w : pieces) {
+    const std::size_t lanes = w->points.size();
+    seats.push_back({first, lanes, w->policy->controller(static_cast<int>(lanes)),
+                     ActionBatch(space, static_cast<int>(lanes)), Observations()});
+    first += lanes;
+  }
+  ActionBatch all(space, batch->lanes());
+  std::vector<Seat*> playing;  // seats with a running lane (a finished episode never runs again)
+  for (Seat& seat : seats) playing.push_back(&seat);
+  while (batch->any_active()) {
+    const auto active = batch->active();
+    const auto fresh = batch->new_trial();
+    const Observations& obs = batch->observations();
+    std::erase_if(playing, [&](const Seat* seat) {
+      const auto mine = active.subspan(seat->first, seat->lanes);
+      return std::none_of(mine.begin(), mine.end(), [](std::uint8_t a) { return a != 0; });  // its batch ended
+    });
+    for (Seat* p : playing) {
+      Seat& seat = *p;
+      const auto mine = active.subspan(seat.first, seat.lanes);
+      if (!fresh.empty()) seat.controller->flush(fresh.subspan(seat.first, seat.lanes));
+      seat.observations = obs.middleRows(static_cast<Eigen::Index>(seat.first), static_cast<Eigen::Index>(seat.lanes));
+      seat.controller->act(seat.observations, mine, seat.actions);
+      if (space.is_discrete())
+        std::copy(seat.actions.index.begin(), seat.actions.index.end(),
+                  all.index.begin() + static_cast<std::ptrdiff_t>(seat.first));
+      else
+        all.values.middleRows(static_cast<Eigen::Index>(seat.first), static_cast<Eigen::Index>(seat.lanes)) =
+            seat.actions.values;
+    }
+    batch->step(all);
+  }
+  for (std::size_t i = 0; i < pieces.size(); ++i)
+    for (std::size_t k = 0; k < seats[i].lanes; ++k)
+      pieces[i]->outcomes[k] = batch->outcome(static_cast<int>(seats[i].first + k));
+}
+
+}  // namespace
+
 void Evaluator::simulate(std::span<const EpisodeWork> work) const {
   // The widest pieces go first and each piece is a task of its own, so that the threads finish close together.
+  // Pieces narrower than a vector register (a policy on one or a few distinct points, as NEAT's on XOR and the
+  // pole) share a batch of up to batch_width lanes with their neighbours in that order, so that the task's kernel
+  // runs across policies: the same outcomes (play_together).
+  for (const EpisodeWork& piece : work)
+    if (piece.points.size() != piece.outcomes.size())
+      throw std::invalid_argument("Evaluator::simulate: a piece's outcomes differ in size from its points");
   std::vector<std::size_t> order(work.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t x, std::size_t y) { return work[x].points.size() > work[y].points.size(); });
+  const auto width = static_cast<std::size_t>(batch_width_);
+  std::vector<std::pair<std::size_t, std::size_t>> units;  // [begin, end) in `order`
+  std::size_t lanes = 0;
+  for (std::size_t p = 0; p < order.size(); ++p) {
+    const std::size_t n = work[order[p]].points.size();
+    const bool narrow = n < simd::kWidth;
+    if (narrow && !units.empty() && lanes > 0 && lanes + n <= width) {
+      ++units.back().second;
+      lanes += n;
+      continue;
+    }
+    units.emplace_back(p, p + 1);
+    lanes = narrow ? n : 0;
+  }
   arena_->arena.execute([&] {
     tbb::parallel_for(
-        tbb::blocked_range<std::size_t>(0, order.size(), 1),
+        tbb::blocked_range<std::size_t>(0, units.size(), 1),
         [&](const tbb::blocked_range<std::size_t>& range) {
-          for (std::size_t p = range.begin(); p != range.end(); ++p) {
-            const EpisodeWork& piece = work[order[p]];
-            if (piece.points.size() != piece.outcomes.size())
-              throw std::invalid_argument("Evaluator::simulate: a piece's outcomes differ in size from its points");
-            const auto got = run_episodes(task_, *piece.policy, piece.points, batch_width_);
-            std::copy(got.begin(), got.end(), piece.outcomes.begin());
+          std::vector<const EpisodeWork*> group;
+          for (std::size_t u = range.begin(); u != range.end(); ++u) {
+            const auto [begin, end] = units[u];
+            if (end - begin == 1) {
+              const EpisodeWork& piece = work[order[begin]];
+              const auto got = run_episodes(task_, *piece.policy, piece.points, batch_width_);
+              std::copy(got.begin(), got.end(), piece.outcomes.begin());
+              continue;
+            }
+            group.clear();
+            for (std::size_t p = begin; p < end; ++p) group.push_back(&work[order[p]]);
+            play_together(task_, group);
           }
         },
         tbb::simple_partitioner());

@@ -91,17 +91,20 @@ class PoleBatch final : public EpisodeBatch {
     for (std::size_t first = 0; first < lanes_; first += simd::kWidth) {
       const std::size_t end = std::min(first + simd::kWidth, lanes_);
       std::size_t running = 0, one = first;
+      kernel::Live live = 0;
       for (std::size_t i = first; i < end; ++i)
         if (active_[i] != 0) {
           ++running;
           one = i;
+          live |= kernel::Live{1} << (i - first);
         }
       if (running == 0) continue;
       if (running == 1) {
         store(one, kernel::decide(k_, load<double>(one), output_[one]));
         continue;
       }
-      const auto next = kernel::decide(k_, load<simd::Batch>(first), simd::load<simd::Batch>(output_.data() + first));
+      const auto next =
+          kernel::decide(k_, load<simd::Batch>(first), simd::load<simd::Batch>(output_.data() + first), live);
       alignas(simd::Batch::arch_type::alignment()) double got[6][simd::kWidth];
       const simd::Batch* parts[6] = {&next.x, &next.dx, &next.th1, &next.dth1, &next.th2, &next.dth2};
       for (std::size_t j = 0; j < 6; ++j) parts[j]->store_aligned(got[j]);

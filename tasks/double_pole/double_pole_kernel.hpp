@@ -9,6 +9,7 @@
 // (m·l, 0.75·m, h/2, h/6) are folded once per batch: each is the same correctly rounded product the equations
 // computed before, so folding them changes no bit.
 #include <cmath>
+#include <cstdint>
 
 #include "double_pole/double_pole.hpp"
 #include "neuroevo/simd.hpp"
@@ -58,15 +59,20 @@ struct Coefficients {
   }
 };
 
-// sin and cos of every lane, glibc's.
-inline void sin_cos(double a, double& s, double& c) {
+// Which lanes of a V the caller will read (bit k: lane k); the others may hold anything.
+using Live = std::uint32_t;
+inline constexpr Live kAllLanes = ~Live{0};
+
+// sin and cos of every live lane, glibc's (0 in the others).
+inline void sin_cos(double a, double& s, double& c, Live /*live*/ = kAllLanes) {
   s = std::sin(a);
   c = std::cos(a);
 }
-inline void sin_cos(const simd::Batch& a, simd::Batch& s, simd::Batch& c) {
-  alignas(simd::Batch::arch_type::alignment()) double v[simd::kWidth], sv[simd::kWidth], cv[simd::kWidth];
+inline void sin_cos(const simd::Batch& a, simd::Batch& s, simd::Batch& c, Live live = kAllLanes) {
+  alignas(simd::Batch::arch_type::alignment()) double v[simd::kWidth], sv[simd::kWidth] = {}, cv[simd::kWidth] = {};
   a.store_aligned(v);
-  for (std::size_t k = 0; k < simd::kWidth; ++k) sin_cos(v[k], sv[k], cv[k]);
+  for (std::size_t k = 0; k < simd::kWidth; ++k)
+    if (((live >> k) & 1U) != 0) sin_cos(v[k], sv[k], cv[k]);
   s = simd::Batch::load_aligned(sv);
   c = simd::Batch::load_aligned(cv);
 }
@@ -75,10 +81,11 @@ inline void sin_cos(const simd::Batch& a, simd::Batch& s, simd::Batch& c) {
 //   f_i = m_i l_i θ̇_i² sin θ_i + 0.75 m_i cos θ_i (μ θ̇_i / (m_i l_i) + g sin θ_i)      m̃_i = m_i (1 − 0.75 cos² θ_i)
 //   ẍ = (F + f_1 + f_2) / (m̃_1 + m̃_2 + M)      θ̈_i = −0.75 (ẍ cos θ_i + g sin θ_i + μ θ̇_i / (m_i l_i)) / l_i
 template <class V>
-[[gnu::always_inline]] inline StateV<V> derivatives(const Coefficients& k, const StateV<V>& s, const V& force) {
+[[gnu::always_inline]] inline StateV<V> derivatives(const Coefficients& k, const StateV<V>& s, const V& force,
+                                                    Live live = kAllLanes) {
   V s1, c1, s2, c2;
-  sin_cos(s.th1, s1, c1);
-  sin_cos(s.th2, s2, c2);
+  sin_cos(s.th1, s1, c1, live);
+  sin_cos(s.th2, s2, c2, live);
   const V gs1 = V(k.gravity) * s1, gs2 = V(k.gravity) * s2;
   const V t1 = V(k.mup) * s.dth1 / V(k.ml1), t2 = V(k.mup) * s.dth2 / V(k.ml2);
   const V f1 = V(k.ml1) * s.dth1 * s.dth1 * s1 + V(k.q1) * c1 * (t1 + gs1);
@@ -98,19 +105,20 @@ StateV<V> advance(const StateV<V>& a, const StateV<V>& d, const V& step) {
           a.dth1 + step * d.dth1, a.th2 + step * d.th2, a.dth2 + step * d.dth2};
 }
 
-// One decision: two RK4 steps of tau holding the force of output a ∈ [0, 1], (a − 0.5) · force_magnitude · 2.
+// One decision: two RK4 steps of tau holding the force of output a ∈ [0, 1], (a − 0.5) · force_magnitude · 2. Lanes
+// outside `live` are left unspecified (their sin and cos are not computed).
 template <class V>
-StateV<V> decide(const Coefficients& k, StateV<V> x, const V& output) {
+StateV<V> decide(const Coefficients& k, StateV<V> x, const V& output, Live live = kAllLanes) {
   const V force = (output - V(0.5)) * V(k.force_mag) * V(2.0);
   const V h(k.h), h2(k.h2), h6(k.h6), two(2.0);
   auto rk4 = [&](const V& xi, const V& d1, const V& d2, const V& d3, const V& d4) {
     return xi + h6 * (d1 + two * d2 + two * d3 + d4);
   };
   for (int i = 0; i < 2; ++i) {
-    const StateV<V> k1 = derivatives(k, x, force);
-    const StateV<V> k2 = derivatives(k, advance(x, k1, h2), force);
-    const StateV<V> k3 = derivatives(k, advance(x, k2, h2), force);
-    const StateV<V> k4 = derivatives(k, advance(x, k3, h), force);
+    const StateV<V> k1 = derivatives(k, x, force, live);
+    const StateV<V> k2 = derivatives(k, advance(x, k1, h2), force, live);
+    const StateV<V> k3 = derivatives(k, advance(x, k2, h2), force, live);
+    const StateV<V> k4 = derivatives(k, advance(x, k3, h), force, live);
     x = {rk4(x.x, k1.x, k2.x, k3.x, k4.x),           rk4(x.dx, k1.dx, k2.dx, k3.dx, k4.dx),
          rk4(x.th1, k1.th1, k2.th1, k3.th1, k4.th1), rk4(x.dth1, k1.dth1, k2.dth1, k3.dth1, k4.dth1),
          rk4(x.th2, k1.th2, k2.th2, k3.th2, k4.th2), rk4(x.dth2, k1.dth2, k2.dth2, k3.dth2, k4.dth2)};
