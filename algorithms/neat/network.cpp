@@ -45,6 +45,12 @@ Network::Network(const Genome& genome, double bias) : bias_(bias) {
   outputs_ = static_cast<int>(output_index_.size());
   for (const auto& c : genome.connections())
     if (c.enabled) links_.push_back({index.at(c.in), index.at(c.out), c.weight});
+  by_target_ = links_;
+  std::stable_sort(by_target_.begin(), by_target_.end(), [](const Link& a, const Link& b) { return a.to < b.to; });
+  for (std::size_t i = 0; i < by_target_.size(); ++i) {
+    if (into_.empty() || into_.back().to != by_target_[i].to) into_.push_back({by_target_[i].to, i, i});
+    into_.back().end = i + 1;
+  }
 }
 
 Network::State Network::new_state() const {
@@ -83,16 +89,23 @@ bool Network::propagate(double* activation, std::uint8_t* active, double* sum, s
       ok = false;
       break;
     }
-    std::fill_n(sum, n * w, 0.0);
+    // Each node's sum: 0 plus weight × activation over its links from active nodes, in link order (a node no
+    // active link reaches keeps its activation, so its sum is never read).
     std::fill_n(reached, n, std::uint8_t{0});
-    for (const auto& l : links_) {
-      const auto from = static_cast<std::size_t>(l.from), to = static_cast<std::size_t>(l.to);
-      if (active[from] == 0) continue;
-      const double* a = node(activation, from);
+    for (const Into& g : into_) {
+      const auto first = std::find_if(by_target_.begin() + static_cast<std::ptrdiff_t>(g.begin),
+                                      by_target_.begin() + static_cast<std::ptrdiff_t>(g.end),
+                                      [&](const Link& l) { return active[static_cast<std::size_t>(l.from)] != 0; });
+      if (first == by_target_.begin() + static_cast<std::ptrdiff_t>(g.end)) continue;
+      const auto to = static_cast<std::size_t>(g.to);
       double* into = node(sum, to);
-      const V weight(l.weight);
-      for (std::size_t k = 0; k < w; k += simd::width_of<V>)
-        simd::store(into + k, simd::load<V>(into + k) + weight * simd::load<V>(a + k));
+      for (std::size_t k = 0; k < w; k += simd::width_of<V>) {
+        V total(0.0);
+        for (auto l = first; l != by_target_.begin() + static_cast<std::ptrdiff_t>(g.end); ++l)
+          if (active[static_cast<std::size_t>(l->from)] != 0)
+            total = total + V(l->weight) * simd::load<V>(node(activation, static_cast<std::size_t>(l->from)) + k);
+        simd::store(into + k, total);
+      }
       reached[to] = 1;
     }
     for (std::size_t i = 0; i < n; ++i) {  // synchronous: all new activations from the previous ones

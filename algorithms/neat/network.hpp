@@ -68,6 +68,14 @@ class Network {
   std::vector<NodeType> types_;    // node index → type; sensors first (inputs, then bias), then outputs, hidden
   std::vector<int> output_index_;  // output k → node index
   std::vector<Link> links_;        // enabled connections
+  // links_ grouped by target node, each group in links_' order (so each node sums its inputs in the same order);
+  // a pass accumulates a node's sum in registers, one group at a time.
+  struct Into {
+    int to;
+    std::size_t begin, end;  // in by_target_
+  };
+  std::vector<Link> by_target_;
+  std::vector<Into> into_;
 
   template <class V>
   bool propagate(double* activation, std::uint8_t* active, double* sum, std::uint8_t* reached, std::size_t w,

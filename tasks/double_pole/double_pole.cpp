@@ -80,40 +80,37 @@ class PoleBatch final : public EpisodeBatch {
       for (std::size_t j = 0; j < std::min<std::size_t>(v.size(), 6); ++j) column(j)[i] = v[j];
       observe(i);
     }
+    running_.resize(lanes_);
+    for (std::size_t i = 0; i < lanes_; ++i) running_[i] = i;
   }
   int lanes() const override { return static_cast<int>(lanes_); }
   const Observations& observations() const override { return obs_; }
   std::span<const std::uint8_t> active() const override { return active_; }
   void step(const ActionBatch& actions) override {
     const Observations& outputs = actions.values;
-    for (std::size_t i = 0; i < lanes_; ++i)
-      if (active_[i] != 0) output_[i] = std::clamp(outputs(static_cast<Eigen::Index>(i), 0), 0.0, 1.0);
-    for (std::size_t first = 0; first < lanes_; first += simd::kWidth) {
-      const std::size_t end = std::min(first + simd::kWidth, lanes_);
-      std::size_t running = 0, one = first;
+    for (const std::size_t i : running_) output_[i] = std::clamp(outputs(static_cast<Eigen::Index>(i), 0), 0.0, 1.0);
+    // The running lanes register by register (running_ is in lane order).
+    for (std::size_t r = 0; r < running_.size();) {
+      const std::size_t first = running_[r] / simd::kWidth * simd::kWidth;
+      std::size_t end = r;
       kernel::Live live = 0;
-      for (std::size_t i = first; i < end; ++i)
-        if (active_[i] != 0) {
-          ++running;
-          one = i;
-          live |= kernel::Live{1} << (i - first);
-        }
-      if (running == 0) continue;
-      if (running == 1) {
+      while (end < running_.size() && running_[end] < first + simd::kWidth)
+        live |= kernel::Live{1} << (running_[end++] - first);
+      if (end - r == 1) {
+        const std::size_t one = running_[r];
         store(one, kernel::decide(k_, load<double>(one), output_[one]));
-        continue;
+      } else {
+        const auto next =
+            kernel::decide(k_, load<simd::Batch>(first), simd::load<simd::Batch>(output_.data() + first), live);
+        alignas(simd::Batch::arch_type::alignment()) double got[6][simd::kWidth];
+        const simd::Batch* parts[6] = {&next.x, &next.dx, &next.th1, &next.dth1, &next.th2, &next.dth2};
+        for (std::size_t j = 0; j < 6; ++j) parts[j]->store_aligned(got[j]);
+        for (std::size_t q = r; q < end; ++q)
+          for (std::size_t j = 0; j < 6; ++j) column(j)[running_[q]] = got[j][running_[q] - first];
       }
-      const auto next =
-          kernel::decide(k_, load<simd::Batch>(first), simd::load<simd::Batch>(output_.data() + first), live);
-      alignas(simd::Batch::arch_type::alignment()) double got[6][simd::kWidth];
-      const simd::Batch* parts[6] = {&next.x, &next.dx, &next.th1, &next.dth1, &next.th2, &next.dth2};
-      for (std::size_t j = 0; j < 6; ++j) parts[j]->store_aligned(got[j]);
-      for (std::size_t i = first; i < end; ++i)
-        if (active_[i] != 0)
-          for (std::size_t j = 0; j < 6; ++j) column(j)[i] = got[j][i - first];
+      r = end;
     }
-    for (std::size_t i = 0; i < lanes_; ++i) {
-      if (active_[i] == 0) continue;
+    for (const std::size_t i : running_) {
       observe(i);
       if (kernel::failed(load<double>(i))) {
         active_[i] = 0;
@@ -127,6 +124,7 @@ class PoleBatch final : public EpisodeBatch {
       last_[i] = 1.0 / max_steps_;
       if (steps_[i] >= max_steps_) active_[i] = 0;
     }
+    std::erase_if(running_, [&](std::size_t i) { return active_[i] == 0; });
   }
   double last_reward(int lane) const override { return last_[static_cast<std::size_t>(lane)]; }
   Outcome outcome(int lane) const override {
@@ -192,6 +190,7 @@ class PoleBatch final : public EpisodeBatch {
   std::vector<double> output_;   // this decision's clamped outputs, padded_
   Observations obs_;
   std::vector<std::uint8_t> active_;
+  std::vector<std::size_t> running_;  // the lanes with active_ set, in order
   std::vector<int> steps_;
   std::vector<double> last_;
   std::vector<std::array<double, kJiggleWindow>> jiggle_;
