@@ -89,26 +89,30 @@ class PoleBatch final : public EpisodeBatch {
   void step(const ActionBatch& actions) override {
     const Observations& outputs = actions.values;
     for (const std::size_t i : running_) output_[i] = std::clamp(outputs(static_cast<Eigen::Index>(i), 0), 0.0, 1.0);
-    // The running lanes register by register (running_ is in lane order).
-    for (std::size_t r = 0; r < running_.size();) {
-      const std::size_t first = running_[r] / simd::kWidth * simd::kWidth;
-      std::size_t end = r;
-      kernel::Live live = 0;
-      while (end < running_.size() && running_[end] < first + simd::kWidth)
-        live |= kernel::Live{1} << (running_[end++] - first);
-      if (end - r == 1) {
+    // The running lanes, simd::kWidth at a time wherever they sit (gathered into one register: the kernel's lanes do
+    // not interact); a single one runs the scalar kernel.
+    for (std::size_t r = 0; r < running_.size(); r += simd::kWidth) {
+      const std::size_t n = std::min(simd::kWidth, running_.size() - r);
+      if (n == 1) {
         const std::size_t one = running_[r];
         store(one, kernel::decide(k_, load<double>(one), output_[one]));
-      } else {
-        const auto next =
-            kernel::decide(k_, load<simd::Batch>(first), simd::load<simd::Batch>(output_.data() + first), live);
-        alignas(simd::Batch::arch_type::alignment()) double got[6][simd::kWidth];
-        const simd::Batch* parts[6] = {&next.x, &next.dx, &next.th1, &next.dth1, &next.th2, &next.dth2};
-        for (std::size_t j = 0; j < 6; ++j) parts[j]->store_aligned(got[j]);
-        for (std::size_t q = r; q < end; ++q)
-          for (std::size_t j = 0; j < 6; ++j) column(j)[running_[q]] = got[j][running_[q] - first];
+        continue;
       }
-      r = end;
+      alignas(simd::Batch::arch_type::alignment()) double lanes[7][simd::kWidth] = {};
+      for (std::size_t q = 0; q < n; ++q) {
+        for (std::size_t j = 0; j < 6; ++j) lanes[j][q] = column(j)[running_[r + q]];
+        lanes[6][q] = output_[running_[r + q]];
+      }
+      const kernel::StateV<simd::Batch> x{
+          simd::Batch::load_aligned(lanes[0]), simd::Batch::load_aligned(lanes[1]),
+          simd::Batch::load_aligned(lanes[2]), simd::Batch::load_aligned(lanes[3]),
+          simd::Batch::load_aligned(lanes[4]), simd::Batch::load_aligned(lanes[5])};
+      const kernel::Live live = (kernel::Live{1} << n) - 1;
+      const auto next = kernel::decide(k_, x, simd::Batch::load_aligned(lanes[6]), live);
+      const simd::Batch* parts[6] = {&next.x, &next.dx, &next.th1, &next.dth1, &next.th2, &next.dth2};
+      for (std::size_t j = 0; j < 6; ++j) parts[j]->store_aligned(lanes[j]);
+      for (std::size_t q = 0; q < n; ++q)
+        for (std::size_t j = 0; j < 6; ++j) column(j)[running_[r + q]] = lanes[j][q];
     }
     for (const std::size_t i : running_) {
       observe(i);
