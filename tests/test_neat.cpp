@@ -2,12 +2,15 @@
 // XOR task, and a hand-built XOR network.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numeric>
 
 #include "double_pole/double_pole.hpp"
 #include "neat/neat.hpp"
 #include "neuroevo/errors.hpp"
+#include "neuroevo/random.hpp"
 #include "neuroevo/registry.hpp"
 #include "support/registry.hpp"
 
@@ -140,6 +143,127 @@ TEST(DoublePole, PhysicsEquilibriumSymmetryAndFailure) {
   EXPECT_GT(d[1], 0.0);
   EXPECT_LT(d[3], 0.0);
   EXPECT_LT(d[5], 0.0);
+}
+
+namespace {
+
+// The pole's physics as it was written before the lockstep kernel (NEAT 1.2.1's CartPole::step and our RK4, every
+// constant product computed where it is used): the kernel must give these bits.
+double_pole::State written_out_decide(const double_pole::Physics& p, const double_pole::State& s, double output) {
+  using double_pole::State;
+  auto derivatives = [&](const State& x, double force) -> State {
+    const double c1 = std::cos(x[2]), s1 = std::sin(x[2]), c2 = std::cos(x[4]), s2 = std::sin(x[4]);
+    const double gs1 = p.gravity * s1, gs2 = p.gravity * s2;
+    const double ml1 = p.pole1_half_length * p.pole1_mass, ml2 = p.pole2_half_length * p.pole2_mass;
+    const double t1 = p.pole_friction * x[3] / ml1, t2 = p.pole_friction * x[5] / ml2;
+    const double f1 = ml1 * x[3] * x[3] * s1 + 0.75 * p.pole1_mass * c1 * (t1 + gs1);
+    const double f2 = ml2 * x[5] * x[5] * s2 + 0.75 * p.pole2_mass * c2 * (t2 + gs2);
+    const double m1 = p.pole1_mass * (1.0 - 0.75 * c1 * c1);
+    const double m2 = p.pole2_mass * (1.0 - 0.75 * c2 * c2);
+    const double xacc = (force + f1 + f2) / (m1 + m2 + p.cart_mass);
+    const double a1 = -0.75 * (xacc * c1 + gs1 + t1) / p.pole1_half_length;
+    const double a2 = -0.75 * (xacc * c2 + gs2 + t2) / p.pole2_half_length;
+    return {x[1], xacc, x[3], a1, x[5], a2};
+  };
+  const double force = (output - 0.5) * p.force_magnitude * 2.0;
+  State x = s;
+  for (int i = 0; i < 2; ++i) {
+    auto add = [](const State& a, const State& d, double k) {
+      State r;
+      for (std::size_t j = 0; j < 6; ++j) r[j] = a[j] + k * d[j];
+      return r;
+    };
+    const double h = p.tau;
+    const State k1 = derivatives(x, force);
+    const State k2 = derivatives(add(x, k1, h / 2), force);
+    const State k3 = derivatives(add(x, k2, h / 2), force);
+    const State k4 = derivatives(add(x, k3, h), force);
+    for (std::size_t j = 0; j < 6; ++j) x[j] += h / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+  }
+  return x;
+}
+
+}  // namespace
+
+TEST(DoublePole, ScalarKernelEqualsTheWrittenOutEquationsBitForBit) {
+  using namespace neuroevo::double_pole;
+  const Physics p;
+  Rng rng(5);
+  for (int trial = 0; trial < 200; ++trial) {
+    State s{rng.uniform(-2, 2), rng.uniform(-2, 2),     rng.uniform(-0.6, 0.6),
+            rng.uniform(-3, 3), rng.uniform(-0.6, 0.6), rng.uniform(-3, 3)};
+    for (int t = 0; t < 20; ++t) {
+      const double out = rng.uniform(0, 1);
+      const State want = written_out_decide(p, s, out);
+      s = decide(p, s, out);
+      for (std::size_t j = 0; j < 6; ++j)
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(s[j]), std::bit_cast<std::uint64_t>(want[j])) << trial << " " << t;
+    }
+  }
+}
+
+TEST(DoublePole, VectorLanesEqualTheScalarReferenceBitForBit) {
+  // 21 lanes (full registers and a partial one at any width) from random states, random outputs (some outside
+  // [0, 1], which the task clamps): after every decision each running lane's state is the scalar decide() bit for
+  // bit. Lanes fail at different decisions, so the running ones are gathered from scattered positions.
+  using namespace neuroevo::double_pole;
+  for (const char* name : {"double_pole", "double_pole_nv"}) {
+    const auto task = make_task(name, {{"max_steps", {"400", "t"}}});
+    Rng rng(23);
+    std::vector<Point> starts;
+    for (int k = 0; k < 21; ++k)
+      starts.push_back({{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-0.2, 0.2), rng.uniform(-0.5, 0.5),
+                         rng.uniform(-0.2, 0.2), rng.uniform(-0.5, 0.5)}});
+    auto batch = task->start(starts);
+    std::vector<State> ref;
+    for (const auto& q : starts)
+      ref.push_back({q.values[0], q.values[1], q.values[2], q.values[3], q.values[4], q.values[5]});
+    ActionBatch actions(task->action_space(), static_cast<int>(starts.size()));
+    std::array<double, 6> info{};
+    int compared = 0, decisions = 0;
+    while (batch->any_active()) {
+      std::vector<std::uint8_t> was(batch->active().begin(), batch->active().end());
+      for (std::size_t i = 0; i < starts.size(); ++i)
+        actions.values(static_cast<Eigen::Index>(i), 0) = rng.uniform(-0.2, 1.2);
+      batch->step(actions);
+      ++decisions;
+      for (std::size_t i = 0; i < starts.size(); ++i) {
+        if (was[i] == 0) continue;
+        ref[i] = decide(Physics{}, ref[i], std::clamp(actions.values(static_cast<Eigen::Index>(i), 0), 0.0, 1.0));
+        batch->info(static_cast<int>(i), info);
+        for (std::size_t j = 0; j < 6; ++j)
+          ASSERT_EQ(std::bit_cast<std::uint64_t>(info[j]), std::bit_cast<std::uint64_t>(ref[i][j]))
+              << name << " lane " << i << " decision " << decisions;
+        EXPECT_EQ(batch->active()[i] == 0, failed(ref[i]) || decisions == 400) << name << " lane " << i;
+        ++compared;
+      }
+    }
+    EXPECT_GT(compared, 21 * 5) << name;
+    EXPECT_GT(decisions, 10) << name;
+  }
+}
+
+TEST(DoublePole, PoliciesSharingOneLockstepBatchScoreAsAlone) {
+  // One start per policy: the evaluator plays up to batch_width such pieces in one batch of the task, a controller
+  // per policy. Each outcome must be the one the policy's own batch gives (batch width 1), on XOR and the pole.
+  for (const char* name : {"double_pole", "xor"}) {
+    const auto task = make_task(name, {});
+    Rng rng(9);
+    InnovationTracker tracker(100, 0);
+    std::vector<NeatPolicy> policies;
+    for (int i = 0; i < 40; ++i) policies.emplace_back(Genome::minimal(task->observation_size(), 1, tracker, rng), 0.5);
+    std::vector<const Policy*> refs;
+    for (const auto& p : policies) refs.push_back(&p);
+    const std::vector<Point> points{default_points(*task).front()};
+    const Evaluator together(*task, 1, 64), alone(*task, 1, 1);
+    const auto a = together.judge(refs, points), b = alone.judge(refs, points);
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(std::bit_cast<std::uint64_t>(a[i].fitness), std::bit_cast<std::uint64_t>(b[i].fitness)) << name << i;
+      EXPECT_EQ(a[i].steps, b[i].steps) << name << " " << i;
+      EXPECT_EQ(a[i].solved, b[i].solved) << name << " " << i;
+    }
+  }
 }
 
 TEST(DoublePole, TaskScoresStepsBalanced) {
