@@ -3,6 +3,7 @@
 # and on the Markov double pole, and simulated double-pole decisions per CPU second.
 #
 #   benchmarks/neat121_compare.sh NEAT121_DIR [REPEATS] [POLE_SEEDS]
+#   benchmarks/neat121_compare.sh --table MEASURES.csv      # the tables again from a run's measures
 #
 # NEAT121_DIR holds a NEAT 1.2.1 build as docs/data/neat121/README.md describes it (the executable `neat`, built with
 # `g++ -O2 -std=gnu++98`, with the NEAT_SEED and memoised-depth edits) and its data files (test.ne, xorstartgenes,
@@ -17,13 +18,57 @@
 # (`evaluations`); theirs 150 per generation (every organism of an epoch is evaluated, the solving epoch included; the
 # per-run "evaluations to solve" of docs/data/neat121 are pop_size · (gen − 1) + winnernum of the same runs).
 # Decisions: ours summary.json `simulation_steps` (decisions balanced) plus one failing decision per episode that
-# did not reach max_steps (within a few per run); theirs the number of CartPole::performAction calls, counted once per seed in an extra,
-# untimed run with a perf uprobe (needs root and perf; the column reads "n/a" otherwise). Same seed, same run: 1.2.1
-# is deterministic given NEAT_SEED.
+# did not reach max_steps (within a few per run; the test after training is not counted); theirs the number of
+# CartPole::performAction calls, counted once per seed in an extra, untimed run with a perf uprobe (needs root and
+# perf; the column reads "n/a" otherwise). Same seed, same run: 1.2.1 is deterministic given NEAT_SEED. The summary
+# divides ours by theirs within each round (run back to back) and gives the median of those ratios.
 set -euo pipefail
 
+summarize() {
+  python3 - "$1" <<'EOF'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+print("| round | task | who | CPU s | wall s | evaluations | evaluations / CPU s | decisions / CPU s |")
+print("| ---: | --- | --- | ---: | ---: | ---: | ---: | ---: |")
+for r in rows:
+    cpu = float(r["cpu_s"])
+    dec = f'{float(r["decisions"]) / cpu:,.0f}' if r["decisions"] not in ("", "n/a") else ""
+    print(f'| {r["round"]} | {r["task"]} | {r["who"]} | {cpu:.2f} | {float(r["wall_s"]):.2f} | '
+          f'{int(r["evaluations"]):,} | {int(r["evaluations"]) / cpu:,.0f} | {dec} |')
+print()
+print("| task | measure | neuroevo (median) | NEAT 1.2.1 (median) | ratio per round | median ratio |")
+print("| --- | --- | ---: | ---: | --- | ---: |")
+def rate(task, who, key, rnd):
+    for r in rows:
+        if r["task"] == task and r["who"] == who and r["round"] == rnd and r[key] not in ("", "n/a"):
+            return float(r[key]) / float(r["cpu_s"])
+    return None
+def median(v):
+    v = sorted(v)
+    n = len(v)
+    return (v[n // 2] + v[(n - 1) // 2]) / 2
+rounds = sorted({r["round"] for r in rows}, key=int)
+for task, key, label in (("xor", "evaluations", "evaluations / CPU s"),
+                         ("double_pole", "evaluations", "evaluations / CPU s"),
+                         ("double_pole", "decisions", "decisions / CPU s")):
+    pairs = [(rate(task, "neuroevo", key, k), rate(task, "neat-1.2.1", key, k)) for k in rounds]
+    pairs = [(a, b) for a, b in pairs if a is not None and b is not None]
+    if not pairs:
+        continue
+    # Ours over theirs within each round (run back to back), so that a drift of the machine cancels.
+    ratios = [a / b for a, b in pairs]
+    print(f"| {task} | {label} | {median([a for a, _ in pairs]):,.0f} | {median([b for _, b in pairs]):,.0f} | "
+          f"{', '.join(f'{x:.2f}' for x in ratios)} | {median(ratios):.2f}× |")
+EOF
+}
+
+# --table CSV: only the tables, from the measures of an earlier run (NEAT121_COMPARE_CSV).
+if [[ ${1:-} == --table ]]; then
+  summarize "$2"
+  exit 0
+fi
 if [[ $# -lt 1 ]]; then
-  sed -n 2,22p "$0" | sed 's/^# \{0,1\}//'
+  sed -n 2,26p "$0" | sed 's/^# \{0,1\}//'
   exit 2
 fi
 theirs_dir=$(cd "$1" && pwd)
@@ -69,11 +114,11 @@ EOF
 their_decisions=n/a
 count_their_decisions() {
   command -v perf >/dev/null && [[ $(id -u) == 0 ]] || return 0
-  local sym
-  sym=$(nm "$theirs_dir/neat" | awk '/ T .*CartPole13performAction/ {print $3; exit}')
-  [[ -n "$sym" ]] || return 0
-  perf probe -q -x "$theirs_dir/neat" --del 'probe_neat:n121pa' >/dev/null 2>&1 || true
-  perf probe -q -x "$theirs_dir/neat" --add "n121pa=$sym" >/dev/null 2>&1 || return 0
+  local bin=$work/theirs/neat addr
+  addr=$(nm "$bin" | awk '/ T .*CartPole13performAction/ {print $1}' | head -n 1) || true
+  [[ -n "$addr" ]] || return 0
+  perf probe -q -x "$bin" --del 'probe_neat:n121pa' >/dev/null 2>&1 || true
+  perf probe -q -x "$bin" --add "n121pa=0x$addr" >/dev/null 2>&1 || return 0
   local total=0 s n
   for ((s = 2001; s < 2001 + pole_seeds; ++s)); do
     (cd "$work/theirs" && perf stat -x, -e probe_neat:n121pa -o "$work/pstat" \
@@ -81,7 +126,7 @@ count_their_decisions() {
     n=$(awk -F, '/probe_neat:n121pa/ {print $1}' "$work/pstat")
     total=$((total + n))
   done
-  perf probe -q -x "$theirs_dir/neat" --del 'probe_neat:n121pa' >/dev/null 2>&1 || true
+  perf probe -q --del 'probe_neat:n121pa' >/dev/null 2>&1 || true
   their_decisions=$total
 }
 
@@ -136,35 +181,4 @@ for ((r = 1; r <= repeats; ++r)); do
 done
 
 if [[ -n "${NEAT121_COMPARE_CSV:-}" ]]; then cp "$results" "$NEAT121_COMPARE_CSV"; fi
-python3 - "$results" <<'EOF'
-import csv, sys
-rows = list(csv.DictReader(open(sys.argv[1])))
-print("| round | task | who | CPU s | wall s | evaluations | evaluations / CPU s | decisions / CPU s |")
-print("| ---: | --- | --- | ---: | ---: | ---: | ---: | ---: |")
-for r in rows:
-    cpu = float(r["cpu_s"])
-    dec = f'{float(r["decisions"]) / cpu:,.0f}' if r["decisions"] not in ("", "n/a") else ""
-    print(f'| {r["round"]} | {r["task"]} | {r["who"]} | {cpu:.2f} | {float(r["wall_s"]):.2f} | '
-          f'{int(r["evaluations"]):,} | {int(r["evaluations"]) / cpu:,.0f} | {dec} |')
-print()
-print("| task | measure | neuroevo | NEAT 1.2.1 | ratio (best round of each / median of rounds) |")
-print("| --- | --- | ---: | ---: | ---: |")
-def rates(task, who, key):
-    out = []
-    for r in rows:
-        if r["task"] == task and r["who"] == who and r[key] not in ("", "n/a"):
-            out.append(float(r[key]) / float(r["cpu_s"]))
-    return out
-def median(v):
-    v = sorted(v)
-    n = len(v)
-    return (v[n // 2] + v[(n - 1) // 2]) / 2
-for task, key, label in (("xor", "evaluations", "evaluations / CPU s"),
-                         ("double_pole", "evaluations", "evaluations / CPU s"),
-                         ("double_pole", "decisions", "decisions / CPU s")):
-    a, b = rates(task, "neuroevo", key), rates(task, "neat-1.2.1", key)
-    if not a or not b:
-        continue
-    print(f"| {task} | {label} | {median(a):,.0f} | {median(b):,.0f} | "
-          f"{max(a) / max(b):.2f}× / {median(a) / median(b):.2f}× |")
-EOF
+summarize "$results"
