@@ -103,10 +103,9 @@ class PoleBatch final : public EpisodeBatch {
         for (std::size_t j = 0; j < 6; ++j) lanes[j][q] = column(j)[running_[r + q]];
         lanes[6][q] = output_[running_[r + q]];
       }
-      const kernel::StateV<simd::Batch> x{
-          simd::Batch::load_aligned(lanes[0]), simd::Batch::load_aligned(lanes[1]),
-          simd::Batch::load_aligned(lanes[2]), simd::Batch::load_aligned(lanes[3]),
-          simd::Batch::load_aligned(lanes[4]), simd::Batch::load_aligned(lanes[5])};
+      const kernel::StateV<simd::Batch> x{simd::Batch::load_aligned(lanes[0]), simd::Batch::load_aligned(lanes[1]),
+                                          simd::Batch::load_aligned(lanes[2]), simd::Batch::load_aligned(lanes[3]),
+                                          simd::Batch::load_aligned(lanes[4]), simd::Batch::load_aligned(lanes[5])};
       const kernel::Live live = (kernel::Live{1} << n) - 1;
       const auto next = kernel::decide(k_, x, simd::Batch::load_aligned(lanes[6]), live);
       const simd::Batch* parts[6] = {&next.x, &next.dx, &next.th1, &next.dth1, &next.th2, &next.dth2};
