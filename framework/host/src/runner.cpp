@@ -131,13 +131,11 @@ void check_continuation(const ResolvedExperiment& previous, const ResolvedExperi
   // The keys that differ, for the message ("task_params.max_steps", "experiment.seed").
   std::vector<std::string> differ;
   for (const auto& [section, value] : now.items()) {
-    if (!before.contains(section)) {
-      differ.push_back(section);
-    } else if (value.is_object() && before.at(section).is_object()) {
+    const auto was = before.find(section);
+    if (was != before.end() && value.is_object() && was->is_object()) {
       for (const auto& [key, v] : value.items())
-        if (!before.at(section).contains(key) || before.at(section).at(key) != v)
-          differ.push_back(fmt::format("{}.{}", section, key));
-    } else if (value != before.at(section)) {
+        if (!was->contains(key) || was->at(key) != v) differ.push_back(fmt::format("{}.{}", section, key));
+    } else if (was == before.end() || *was != value) {
       differ.push_back(section);
     }
   }
@@ -320,7 +318,10 @@ class SingleRun {
   // The counted test points the champion solves (diagnostic episodes: not in the counts, never used for selection).
   int champion_test_solved() const {
     const Policy* champion = &algorithm_->champion();
-    const auto outcomes = evaluator_.judge(std::span<const Policy* const>(&champion, 1), tests_.points);
+    const auto id = algorithm_->champion_id();
+    const auto outcomes =
+        evaluator_.judge(std::span<const Policy* const>(&champion, 1), tests_.points,
+                         id ? std::span<const std::uint64_t>(&*id, 1) : std::span<const std::uint64_t>());
     int solved = 0;
     for (std::size_t k = 0; k < outcomes.size(); ++k) solved += (outcomes[k].solved && tests_.counts[k] != 0) ? 1 : 0;
     return solved;
@@ -338,7 +339,9 @@ class SingleRun {
     std::vector<const Policy*> policies;
     policies.reserve(members.size());
     for (const auto& m : members) policies.push_back(m.get());
-    const auto outcomes = evaluator_.judge(policies, tests_.points);
+    auto ids = algorithm_->population_ids();
+    if (ids.size() != policies.size()) ids.clear();
+    const auto outcomes = evaluator_.judge(policies, tests_.points, ids);
     const std::size_t n = tests_.points.size();
     std::vector<int> solved_by(n, 0);
     long total = 0;
