@@ -44,7 +44,7 @@ void PolicyTree::decide_lanes(const Node& node, int level, const Observations& o
     if (m == 0) continue;
     const auto index = static_cast<double>(m);
     for (std::size_t i = 0; i < n; ++i) {
-      // strictly higher: ties go to the first symbiont in the host's order (SPEC §4)
+      // strictly higher: ties go to the first symbiont in the host's order
       const bool higher = bid[i] > best[i];
       best[i] = higher ? bid[i] : best[i];
       winner[i] = higher ? index : winner[i];

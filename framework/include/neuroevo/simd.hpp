@@ -147,8 +147,9 @@ MaskOf<V> is_finite(const V& x) {
   return (x - x) == V(0.0);
 }
 
-// Shifts of bit patterns by 52 (the width of a double's mantissa field), and the few others the kernels need. The batch form shifts by a vector of counts:
-// GCC 12's immediate-count AVX-512 shift intrinsics trip -Wuninitialized inside its own headers (GCC PR 105593).
+// Shifts of bit patterns by 52 (the width of a double's mantissa field), and the few others the kernels need. The batch
+// form shifts by a vector of counts: GCC 12's immediate-count AVX-512 shift intrinsics trip -Wuninitialized inside its
+// own headers (GCC PR 105593).
 inline std::uint64_t shift_left_52(std::uint64_t b) {
   return b << 52;
 }

@@ -57,7 +57,7 @@ void sincos(const V& x, V& sin_out, V& cos_out) {
   const auto odd = simd::from_bits(simd::shift_left_62(q & B(1))) > V(1.0);  // bit 62 alone is 2.0
   const V sv = select(odd, c, s);
   const V cv = select(odd, s, c);
-  const B sin_sign = simd::shift_left_62(q & B(2));                          // q ≥ 2
+  const B sin_sign = simd::shift_left_62(q & B(2));                             // q ≥ 2
   const B cos_sign = simd::shift_left_63((q ^ simd::shift_right_1(q)) & B(1));  // q = 1 or 2
   const V nan(std::numeric_limits<double>::quiet_NaN());
   // sin(±0) = ±0 (the polynomial's z·r term would turn −0 into +0).
