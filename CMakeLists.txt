@@ -49,7 +49,37 @@ else()
 endif()
 
 # Warnings for our own code. Floating-point contraction is off everywhere so that a scalar and a vectorised path
-# (and any two compilers' schedules) give bit-identical results (SPEC §8).
+# (and any two compilers' schedules) give bit-identical results (docs/design.md §8).
+# The Python package and the Python-task plug-in (python/, plugins/python/): Debian's pybind11-dev and python3-dev,
+# for /usr/bin/python3 unless Python_EXECUTABLE says otherwise.
+set(NEUROEVO_PYTHON "AUTO" CACHE STRING "Build the Python package and the Python/Gymnasium task plug-in: AUTO, ON or OFF")
+set_property(CACHE NEUROEVO_PYTHON PROPERTY STRINGS AUTO ON OFF)
+set(NEUROEVO_HAVE_PYTHON OFF)
+if(NOT NEUROEVO_PYTHON STREQUAL "OFF")
+  if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  if(NEUROEVO_PYTHON STREQUAL "ON")
+    find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module Development.Embed)
+  else()
+    find_package(Python 3 QUIET COMPONENTS Interpreter Development.Module Development.Embed)
+  endif()
+  if(Python_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    if(NEUROEVO_PYTHON STREQUAL "ON")
+      find_package(pybind11 2.6 REQUIRED CONFIG)
+    else()
+      find_package(pybind11 2.6 QUIET CONFIG)
+    endif()
+    set(NEUROEVO_HAVE_PYTHON ${pybind11_FOUND})
+  endif()
+endif()
+if(NEUROEVO_HAVE_PYTHON)
+  message(STATUS "neuroevo: Python package and Python tasks for ${Python_EXECUTABLE} (${Python_VERSION})")
+else()
+  message(STATUS "neuroevo: built without the Python package (no pybind11-dev or python3-dev)")
+endif()
+
 add_library(neuroevo_warnings INTERFACE)
 target_compile_options(neuroevo_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                                                    -Wno-sign-conversion -ffp-contract=off)
@@ -78,6 +108,9 @@ add_subdirectory(tasks)
 neuroevo_generate_builtins()
 add_subdirectory(apps)
 add_subdirectory(plugins)
+if(NEUROEVO_HAVE_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(NEUROEVO_BUILD_TESTS)
   enable_testing()

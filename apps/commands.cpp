@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -66,9 +67,18 @@ int describe_command(const Registry& registry, const std::string& name, std::ost
   }
   if (auto it = registry.tasks().find(name); it != registry.tasks().end()) {
     const TaskEntry& e = it->second;
-    const auto task = e.create(e.schema.defaults());
-    const ActionSpace space = task->action_space();
     out << fmt::format("task {}: {}{}\n", name, e.summary, origin_note(e.origin));
+    std::unique_ptr<Task> task;
+    try {
+      task = e.create(e.schema.defaults());
+    } catch (const UsageError& error) {
+      // A task that needs keys to be built (the Gymnasium bridge's environment id): its spaces depend on them.
+      out << fmt::format("observations and actions: set by its keys (with the defaults: {})\n", error.what());
+      print_schema(e.schema, out);
+      out << fmt::format("a box action space also takes '{}' (the discretization adapter)\n", kActionLevelsKey);
+      return 0;
+    }
+    const ActionSpace space = task->action_space();
     out << fmt::format("observations: {} ({})\n", task->observation_size(), fmt::join(task->observation_names(), ", "));
     out << fmt::format("actions: {}\n", space.describe());
     out << fmt::format("start points: {}\n", task->starts() != nullptr ? "a start distribution (point populations)"

@@ -1,5 +1,6 @@
 #pragma once
-// The `neuroevo` subcommands (SPEC §2). Each returns the process exit code; bad input throws UsageError (exit 2).
+// The `neuroevo` subcommands (docs/design.md §2). Each returns the process exit code; bad input throws UsageError (exit
+// 2).
 #include <filesystem>
 #include <iosfwd>
 #include <string>

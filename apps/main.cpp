@@ -1,4 +1,4 @@
-// neuroevo: the command line (SPEC §2). Exit codes: 0 success, 1 run-time failure, 2 bad usage or bad input,
+// neuroevo: the command line (docs/design.md §2). Exit codes: 0 success, 1 run-time failure, 2 bad usage or bad input,
 // 130 interrupted by Ctrl-C or SIGTERM (after a checkpoint was written; continue with --resume).
 //
 // Started by mpirun / srun (a build with MPI), every rank parses the same command line: rank 0 does what one process

@@ -194,7 +194,7 @@ int study_command(const Registry& registry, const StudyOptions& options, const s
              cluster != nullptr ? fmt::format("{} MPI ranks", ranks) : fmt::format("{} at once", jobs), threads,
              threads == 1 ? "" : "s", plan.out.string());
 
-  const auto self = self_executable();
+  const auto self = options.program ? *options.program : self_executable();
   const auto study_started = Clock::now();
   std::vector<Slot> slots;
   if (cluster != nullptr) {

@@ -17,6 +17,8 @@ struct StudyOptions {
   std::optional<int> runs;
   std::optional<std::filesystem::path> analyze;  // redraw the report of this study folder
   std::vector<std::filesystem::path> plugins;    // --plugin files, passed on to every run
+  // The `neuroevo` executable each run starts as (default: this process's own; the Python package names it).
+  std::optional<std::filesystem::path> program;
 };
 
 // Runs (or continues) a study and its analysis. Returns the exit code: 0, 1 (a run or the analysis failed),

@@ -1,4 +1,5 @@
-// One Acrobot decision (4 RK4 steps of the SPEC §3 equations, wrapping, Eqs. 2–4), in ns per episode-decision:
+// One Acrobot decision (4 RK4 steps of the docs/design.md §3 equations, wrapping, Eqs. 2–4), in ns per
+// episode-decision:
 //   BM_AcrobotScalarStep/N   the scalar reference, one lane after another (decide + reward_terms per lane)
 //   BM_AcrobotBatchStep/N    EpisodeBatch::step, N lanes in lockstep, simd::kWidth at a time
 // Both compute the same bits (tests/test_acrobot.cpp); the ratio of the two is the vectorisation's gain.

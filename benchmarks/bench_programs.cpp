@@ -1,4 +1,4 @@
-// Linear GP execution and SBB host decisions (SPEC §4), scalar reference vs lockstep lanes:
+// Linear GP execution and SBB host decisions (docs/design.md §4), scalar reference vs lockstep lanes:
 //   BM_ProgramScalar         execute() on one observation at a time          ns per program-lane
 //   BM_ProgramBatch/N        execute_gathered() on N lanes                    ns per program-lane
 //   BM_HostDecisionScalar    PolicyTree::decide() on one observation          ns per lane-decision

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# MPI against threads on one machine (issue 13; docs/performance.md "Over MPI ranks"). Needs a build with MPI.
+# MPI against threads on one machine (docs/performance.md "Over MPI ranks"). Needs a build with MPI.
 #   benchmarks/mpi_scaling.sh [OUT]          (default results/bench/mpi; ~6 min on 2 cores)
 # 1. a study of 8 quick SBB swing-up runs: 1 process running one run at a time with 2 threads, the same with two
 #    runs at once × 1 thread (the study's default here), and 2 MPI ranks × 1 thread;

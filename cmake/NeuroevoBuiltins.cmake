@@ -2,7 +2,7 @@
 # `void fn(neuroevo::Registrar&)`. neuroevo_generate_builtins() writes one function that calls them all,
 #     void neuroevo::register_builtins(neuroevo::Registry&);   // #include "neuroevo/builtins.hpp"
 # in the library neuroevo::builtins, which the executable, the tests and the benchmarks link. Nothing registers itself
-# at static-initialisation time: the host creates its registry and fills it (STYLE.md, "state passed, not found").
+# at static-initialisation time: the host creates its registry and fills it (docs/design.md, "state passed, not found").
 set_property(GLOBAL PROPERTY NEUROEVO_BUILTINS "")
 set_property(GLOBAL PROPERTY NEUROEVO_BUILTIN_REGISTRARS "")
 

@@ -3,3 +3,6 @@
 add_subdirectory(line_walk)
 add_subdirectory(truck_reversal)
 add_subdirectory(pinball)
+if(NEUROEVO_HAVE_PYTHON)
+  add_subdirectory(python)
+endif()

@@ -8,6 +8,7 @@ packages=(build-essential cmake ninja-build pkg-config
           libcli11-dev libspdlog-dev libfmt-dev nlohmann-json3-dev
           clang libclang-rt-14-dev  # clang: the libFuzzer targets (scripts/fuzz.sh)
           python3 python3-numpy python3-scipy python3-matplotlib python3-yaml graphviz  # the study analysis step
+          python3-dev pybind11-dev  # the Python package and the Python/Gymnasium task plug-in (python/, plugins/python/)
           libopenmpi-dev openmpi-bin)  # optional for users (NEUROEVO_MPI); the test suite runs the MPI tests
 missing=()
 for p in "${packages[@]}"; do

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The test command (README, .ci/run): installs what is missing, configures, builds and runs every test three ways:
 #   1. the release suite (build/), with MPI: the MPI tests start mpirun (Open MPI) themselves;
-#   2. the same suite under AddressSanitizer + UBSan (preset debug, build-debug/), built without MPI: the
+#   2. the same suite under AddressSanitizer + UBSan (preset debug, build-debug/), built without MPI and without the
+#      Python package (an instrumented extension module cannot load into the uninstrumented python3): the
 #      one-process build every user without MPI gets. Seven tests that repeat whole runs for minutes at -O0 (the
 #      thread-count and Ctrl-C/SIGTERM repeats, the two generalization goldens, the out-of-tree SDK build) run in
 #      the release suite only: shorter tests drive the same code under the sanitizers, and they keep CI near 30 min;
@@ -21,7 +22,7 @@ fi
 cmake --build build-debug -j "$(nproc)"
 release_only='^(Runner\.(CtrlCCheckpointsAndTheResumedRunMatches|SigtermCheckpointsLikeCtrlCAndTheResumedRunMatches'
 release_only+='|NeatIsIdenticalAtOneAndTwoThreadsAndAfterAResume|SbbIsIdenticalAtOneAndTwoThreadsAndAfterAResume)'
-release_only+='|ShippedConfigs/Golden\.OutputsAreThoseOfTheFirstEdition/quick_acrobot_generalization_(neat|sbb)'
+release_only+='|ShippedConfigs/Golden\.OutputsAreTheStoredOnes/quick_acrobot_generalization_(neat|sbb)'
 release_only+='|Sdk\.OutOfTreePluginBuildsAndLoads)'
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
   ctest --test-dir build-debug --output-on-failure -j "$(nproc)" -E "$release_only"

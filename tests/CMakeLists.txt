@@ -65,8 +65,19 @@ if(NEUROEVO_HAVE_MPI)
   set_tests_properties(Slurm.ScriptRunsAStudyOverRanksOutsideSlurm PROPERTIES TIMEOUT 300)
 endif()
 
-# The study statistics wrapper (scripts/study_stats.py) on Debian's Python with scipy.
-add_test(NAME StudyStats.KnownResults COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/test_study_stats.py)
+# The Python tests, found by unittest's discovery in tests/python: the study statistics (scripts/study_stats.py, on
+# Debian's Python with scipy) and, in a build with the Python package, the package and the Python-task bridge.
+if(NEUROEVO_HAVE_PYTHON)
+  set(python_tests "test_*.py")
+else()
+  set(python_tests "test_study*.py")
+endif()
+add_test(NAME Python.Tests COMMAND ${CMAKE_COMMAND} -E env
+                                   "PYTHONPATH=${CMAKE_BINARY_DIR}/python:${CMAKE_CURRENT_SOURCE_DIR}/python"
+                                   "NEUROEVO_EXECUTABLE=$<TARGET_FILE:neuroevo>"
+                                   /usr/bin/python3 -m unittest discover -v -s ${CMAKE_CURRENT_SOURCE_DIR}/python
+                                   -p ${python_tests})
+set_tests_properties(Python.Tests PROPERTIES TIMEOUT 600)
 # Under the sanitizers a whole quick run takes minutes: there the golden test compares the first generations only.
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   target_compile_definitions(test_golden PRIVATE NEUROEVO_SANITIZED=1)

@@ -1,4 +1,5 @@
-// The Acrobot handstand tasks (SPEC §3): physics, reward, capture region, point routines, test set, trajectories.
+// The Acrobot handstand tasks (docs/design.md §3): physics, reward, capture region, point routines, test set,
+// trajectories.
 #include <gtest/gtest.h>
 
 #include <bit>

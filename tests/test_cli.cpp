@@ -1,4 +1,5 @@
-// The command-line contract (SPEC §2): list, describe, evaluate, and exit code 2 with a clear message for bad usage.
+// The command-line contract (docs/design.md §2): list, describe, evaluate, and exit code 2 with a clear message for bad
+// usage.
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
@@ -25,7 +26,7 @@ TEST(Cli, DescribeListsKeyTypeDefaultRangeAndDoc) {
   const auto r = run_cli({"describe", "acrobot_generalization"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("key"), std::string::npos);
-  // p_pf defaults to 0 for the generalization variant (SPEC §3)
+  // p_pf defaults to 0 for the generalization variant (docs/design.md §3)
   EXPECT_NE(r.out.find("p_pf                 double  0            [0, 1]"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("velocity_rule        choice  any          any|all"), std::string::npos) << r.out;
   const auto e = run_cli({"describe", "experiment"});

@@ -1,8 +1,8 @@
 // The shipped configs never change their results by accident: each quick config and each NEAT validation config
-// gives the summary.json, champion.json and generations.csv (wall times aside) that the first edition gave. The
-// stored outputs in tests/data/golden/ were written by the first edition's binary (commit 8eee938) on this machine
-// kind, except the four NEAT ones (neat/xor, neat/double_pole, quick/acrobot_*_neat), rewritten on purpose when
-// issue 12 fixed NEAT against 1.2.1 (new node ids, the crossover enable rule, the NEAT-paper task setup; docs/neat.md);
+// gives the summary.json, champion.json and generations.csv (wall times aside) stored in tests/data/golden/. They
+// were written by the binary of commit 8eee938 on this machine kind, except the four NEAT ones (neat/xor,
+// neat/double_pole, quick/acrobot_*_neat), rewritten on purpose when NEAT was brought in line with 1.2.1 (new node
+// ids, the crossover enable rule, the NEAT-paper task setup; docs/neat.md);
 // champion.json is stored compact and compared as JSON values (every number read back exactly). summary.json may hold
 // the fields added since, listed in kAddedFields (measurements of the result, never a change of it). In the sanitizer
 // build (a quick run takes minutes there) each run stops after its first generations, which must equal the first rows
@@ -41,12 +41,13 @@ std::vector<std::string> rows_without_wall(const std::filesystem::path& file) {
   return rows;
 }
 
-// Summary fields added after the first edition: the generalization figures of issue 10 (the test set read three ways).
+// Summary fields added after the stored outputs were written: the generalization figures (the test set read three
+// ways).
 const std::vector<std::string> kAddedFields{"test_counted", "test_champion_solved", "test_population_size",
                                             "test_population_mean_solved", "test_population_union_solved"};
 
-// summary.json as the first edition wrote it: without the fields added since.
-nlohmann::json first_edition_summary(const std::filesystem::path& dir) {
+// summary.json as the stored outputs hold it: without the fields added since.
+nlohmann::json stored_fields_of_summary(const std::filesystem::path& dir) {
   auto j = comparable_summary(dir);
   for (const auto& f : kAddedFields) j.erase(f);
   return j;
@@ -56,7 +57,7 @@ class Golden : public ::testing::TestWithParam<std::string> {};
 
 }  // namespace
 
-TEST_P(Golden, OutputsAreThoseOfTheFirstEdition) {
+TEST_P(Golden, OutputsAreTheStoredOnes) {
   const std::string name = GetParam();
   const auto golden = source_path("tests/data/golden/" + name);
   TempDir dir;
@@ -78,7 +79,7 @@ TEST_P(Golden, OutputsAreThoseOfTheFirstEdition) {
   const auto r = run_cli(args);
   ASSERT_EQ(r.exit_code, 0) << r.err;
 #endif
-  EXPECT_EQ(first_edition_summary(out), comparable_summary(golden));
+  EXPECT_EQ(stored_fields_of_summary(out), comparable_summary(golden));
   EXPECT_TRUE(read_json_file(out / "champion.json") == read_json_file(golden / "champion.json"))
       << "champion.json differs from " << golden;
   const auto now = rows_without_wall(out / "generations.csv");

@@ -1,4 +1,4 @@
-// Linear GP programs (SPEC §4): instruction semantics, protected operators, intron removal, batch execution,
+// Linear GP programs (docs/design.md §4): instruction semantics, protected operators, intron removal, batch execution,
 // mutation and save/load.
 #include <gtest/gtest.h>
 

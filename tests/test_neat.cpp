@@ -1,5 +1,5 @@
-// The NEAT algorithm (SPEC §6): exact population size, offspring allocation, speciation, evaluation counts, the
-// XOR task, and a hand-built XOR network.
+// The NEAT algorithm (docs/design.md §6): exact population size, offspring allocation, speciation, evaluation counts,
+// the XOR task, and a hand-built XOR network.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// NEAT genomes and networks (SPEC §6): innovation numbers, the compatibility distance, crossover alignment,
+// NEAT genomes and networks (docs/design.md §6): innovation numbers, the compatibility distance, crossover alignment,
 // structural mutations and the activation of hand-built networks.
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// NEAT 1.2.1 behaviours (issue 12): the network flushed between XOR's patterns, lanes leaving lockstep when they
+// NEAT 1.2.1 behaviours: the network flushed between XOR's patterns, lanes leaving lockstep when they
 // are flushed apart, the bias value reaching the network, the non-Markov double pole's damping fitness, test starts
 // and goal, new nodes numbered after the starter's, and add-link weights shared within a generation.
 #include <gtest/gtest.h>
@@ -304,8 +304,8 @@ TEST(Neat, FreshPointsDrawEveryPointAnewEachGeneration) {
 }
 
 TEST(Neat, TheFirstSplitsOfARunAddNodes) {
-  // The first edition numbered new nodes from 1, so the first splits of a run collided with the starter's own nodes
-  // and only disabled a link. With every offspring splitting a gene (p_add_node 1), each genome of generation 1 has
+  // New nodes are numbered after the starter's own (numbered from 1 they would collide with them, and a split would
+  // only disable a link). With every offspring splitting a gene (p_add_node 1), each genome of generation 1 has
   // exactly one hidden node per disabled gene (toggle and re-enable off; its parents had neither).
   const auto task = make_task("xor");
   Evaluator ev(*task, 1);

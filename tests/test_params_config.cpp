@@ -82,6 +82,44 @@ TEST(ParamSchema, ErrorsNameWhereKeyAndExpectation) {
   EXPECT_EQ(error_of([&] { s.resolve({{"x", {"nan", "w"}}}, "o"); }), "w: o key 'x': expected a number, got 'nan'");
 }
 
+TEST(ParamSchema, AMapKeyTakesAYamlMapAndNoOtherKeyDoes) {
+  ParamSchema s;
+  s.add_map("kwargs", "keyword arguments").add_string("label", "none", "text");
+  EXPECT_EQ(s.defaults().get_string("kwargs"), "{}");
+  EXPECT_EQ(s.resolve({{"kwargs", {"{a: 1, b: [2, 3]}", "w", true}}}, "o").get_string("kwargs"), "{a: 1, b: [2, 3]}");
+  // From the command line a map comes as flow text, a scalar.
+  EXPECT_EQ(s.resolve({{"kwargs", {"{g: 9.81}", "--set task.kwargs={g: 9.81}"}}}, "o").get_string("kwargs"),
+            "{g: 9.81}");
+  EXPECT_EQ(error_of([&] {
+              s.resolve({{"kwargs", {"3", "w"}}}, "o");
+            }),
+            "w: o key 'kwargs': expected a map of key: value, got '3'");
+  EXPECT_EQ(error_of([&] {
+              s.resolve({{"kwargs", {"[1, 2]", "w", true}}}, "o");
+            }),
+            "w: o key 'kwargs': expected a map of key: value, got '[1, 2]'");
+  EXPECT_EQ(error_of([&] {
+              s.resolve({{"label", {"{a: 1}", "w", true}}}, "o");
+            }),
+            "w: o key 'label': expected a single value, got '{a: 1}'");
+}
+
+TEST(Config, AMapInAFileArrivesAsItsFlowTextAndOnlyAMapKeyTakesIt) {
+  TempDir dir;
+  const auto file = dir.write("m.yaml",
+                              "task:\n  name: acrobot_swingup\n  kwargs:\n    render_mode: rgb_array\n"
+                              "    sizes: [1, 2]\nalgorithm:\n  name: random_search\n");
+  const auto config = load_experiment_config(file);
+  ASSERT_TRUE(config.task.contains("kwargs"));
+  EXPECT_EQ(config.task.at("kwargs").text, "{render_mode: rgb_array, sizes: [1, 2]}");
+  EXPECT_TRUE(config.task.at("kwargs").structured);
+  const auto scalar_key = dir.write("s.yaml",
+                                    "task:\n  name: acrobot_swingup\n  lc: {a: 1}\n"
+                                    "algorithm:\n  name: random_search\n");
+  EXPECT_EQ(error_of([&] { resolve_experiment(load_experiment_config(scalar_key), test::registry()); }),
+            scalar_key.string() + ":3: task 'acrobot_swingup' key 'lc': expected a single value, got '{a: 1}'");
+}
+
 TEST(Config, ExtendsMergesAndOverridesWin) {
   TempDir dir;
   dir.write("base.yaml",

@@ -1,4 +1,4 @@
-// SBB and hierarchical SBB (SPEC §4–5): Eq. 1, evaluation counts at the paper's sizes, population invariants,
+// SBB and hierarchical SBB (docs/design.md §4–5): Eq. 1, evaluation counts at the paper's sizes, population invariants,
 // the variation loops' probabilities, policy trees and frozen levels.
 #include <gtest/gtest.h>
 

@@ -29,7 +29,7 @@ V apply(const V& x, const V& s) {
   if constexpr (op == Op::Log) r = vm::log(simd::abs(s));
   if constexpr (op == Op::Exp) r = vm::exp(s);
   if constexpr (op == Op::CondNegate) r = simd::select(x < s, simd::neg(x), x);
-  return simd::select(simd::is_finite(r), r, V(0.0));  // protected semantics (SPEC §4)
+  return simd::select(simd::is_finite(r), r, V(0.0));  // protected semantics (docs/design.md §4)
 }
 
 // A table over the operations of f<op> (f a function template), so that an instruction picks its code once.

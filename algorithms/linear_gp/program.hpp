@@ -1,5 +1,5 @@
 #pragma once
-// Linear GP programs for bid-based GP (paper §2.1.1, SPEC §4).
+// Linear GP programs for bid-based GP (paper §2.1.1, docs/design.md §4).
 //
 // A program is a flat array of instructions over `registers` registers (zeroed before each execution):
 //   R[x] ← R[x] op S   op ∈ {+, −, ×, ÷}
@@ -58,8 +58,9 @@ class Program {
   const std::vector<std::uint8_t>& zeroed() const { return zeroed_; }
   int registers() const { return registers_; }
 
-  // SPEC §4 program mutation: delete (p_delete), insert (p_add), change one field of one instruction (p_mutate),
-  // swap two (p_swap), each tried in turn, repeated until the program changed. Length stays in [1, max_length].
+  // docs/design.md §4 program mutation: delete (p_delete), insert (p_add), change one field of one instruction
+  // (p_mutate), swap two (p_swap), each tried in turn, repeated until the program changed. Length stays in [1,
+  // max_length].
   struct MutationRates {  // an algorithm's settings give the values (SBB: Table 2)
     double p_delete, p_add, p_mutate, p_swap;
   };
@@ -82,9 +83,9 @@ class Program {
 // reference the intron removal is tested against).
 double execute(const Program& p, std::span<const double> input, bool skip_introns = true);
 
-// Lockstep batch execution (SPEC §8): the observations of the lanes are gathered once into padded columns, then
-// each effective instruction runs across all lanes, simd::kWidth at a time, before the next. Lane i's result equals
-// execute() on its observation bit for bit.
+// Lockstep batch execution (docs/design.md §8): the observations of the lanes are gathered once into padded columns,
+// then each effective instruction runs across all lanes, simd::kWidth at a time, before the next. Lane i's result
+// equals execute() on its observation bit for bit.
 struct Scratch {
   std::size_t lanes = 0, padded = 0, input_count = 0;
   std::vector<double> inputs;     // input_count × padded, column-major

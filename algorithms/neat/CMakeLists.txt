@@ -1,4 +1,4 @@
-# NEAT genomes and networks (SPEC §6): a static library other algorithms can use.
+# NEAT genomes and networks (docs/design.md §6): a static library other algorithms can use.
 add_library(neuroevo_neat_genome STATIC genome.cpp network.cpp neat_policy.cpp)
 add_library(neuroevo::neat_genome ALIAS neuroevo_neat_genome)
 neuroevo_module_includes(neuroevo_neat_genome)

@@ -14,7 +14,7 @@ namespace neuroevo::neat {
 
 std::int64_t InnovationTracker::link(int in, int out, bool recurrent) {
   // Recurrent and feed-forward links between the same nodes are the same innovation only if both are recurrent
-  // (NEAT 1.2.1 compares the recurrence flag wrongly, so such links never matched there; SPEC §6).
+  // (NEAT 1.2.1 compares the recurrence flag wrongly, so such links never matched there; docs/design.md §6).
   auto [it, inserted] = links_.try_emplace({in, out, recurrent}, next_innovation_);
   if (inserted) ++next_innovation_;
   return it->second;
@@ -152,7 +152,7 @@ bool Genome::mutate_add_node(InnovationTracker& tracker, Rng& rng, bool old_gene
   std::size_t chosen = connections_.size();
   if (old_genes_first && connections_.size() < 15) {
     // Older genes first in small genomes: the first eligible gene, moving on with probability 0.3 (dead code in
-    // NEAT 1.2.1, the first edition's rule).
+    // NEAT 1.2.1; an option here).
     std::size_t i = 0;
     while (i < connections_.size() && !eligible(connections_[i])) ++i;
     while (i < connections_.size() && rng.uniform() < 0.3) {

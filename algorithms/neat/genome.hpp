@@ -1,6 +1,6 @@
 #pragma once
-// NEAT genomes (Stanley & Miikkulainen 2002; the C++ distribution 1.2.1; SPEC §6): node genes and connection genes
-// with historical markings (innovation numbers), the structural and weight mutations, crossover, and the
+// NEAT genomes (Stanley & Miikkulainen 2002; the C++ distribution 1.2.1; docs/design.md §6): node genes and connection
+// genes with historical markings (innovation numbers), the structural and weight mutations, crossover, and the
 // compatibility distance used for speciation.
 #include <cstdint>
 #include <map>
@@ -67,7 +67,7 @@ struct MutationSettings {
   double p_add_link_recurrent;               // p(recur. link): an add-link attempt looks for a recurrent link
   int new_link_tries;
   // Add node in genomes of fewer than 15 genes: the first eligible gene, moving on with probability 0.3 (a branch
-  // NEAT 1.2.1 ships disabled, `if (false)`; the first edition used it). Otherwise, and always in 1.2.1, 20 random
+  // NEAT 1.2.1 ships disabled, `if (false)`). Otherwise, and always in 1.2.1, 20 random
   // tries.
   bool add_node_old_genes = false;
   double max_weight = kMaxWeight;
@@ -90,7 +90,7 @@ class Genome {
   int outputs() const;
   int hidden() const;
 
-  // Mutations (SPEC §6). Each returns whether the genome changed.
+  // Mutations (docs/design.md §6). Each returns whether the genome changed.
   void mutate_weights(const MutationSettings& s, Rng& rng);
   bool mutate_add_node(InnovationTracker& tracker, Rng& rng, bool old_genes_first = false);
   bool mutate_add_link(const MutationSettings& s, InnovationTracker& tracker, Rng& rng);
@@ -102,8 +102,8 @@ class Genome {
   static Genome crossover_multipoint(const Genome& a, const Genome& b, bool a_fitter, Rng& rng);
   static Genome crossover_average(const Genome& a, const Genome& b, bool a_fitter, Rng& rng);
 
-  // δ = c1·E + c2·D + c3·W̄ (N = 1, SPEC §6): E excess and D disjoint genes, W̄ the mean weight difference of the
-  // matching genes.
+  // δ = c1·E + c2·D + c3·W̄ (N = 1, docs/design.md §6): E excess and D disjoint genes, W̄ the mean weight difference of
+  // the matching genes.
   static double distance(const Genome& a, const Genome& b, const CompatibilitySettings& c);
 
   // Whether a link in → out closes a cycle (out reaches in through enabled and disabled links alike).

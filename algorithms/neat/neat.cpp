@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <numeric>
 #include <set>
@@ -55,7 +54,7 @@ SettingsSchema<Settings> settings() {
                "Dropoff age: generations without improvement before a species is "
                "penalised (Table 3).")
       .flag("add_node_old_genes", member(&S::mutation, &M::add_node_old_genes), false,
-            "Add node favours the oldest genes of genomes under 15 genes (the first edition; dead code in NEAT 1.2.1).")
+            "Add node favours the oldest genes of genomes under 15 genes (dead code in NEAT 1.2.1).")
       .integer("new_link_tries", member(&S::mutation, &M::new_link_tries), 20, 1, 10000, "New link tries (Table 3).")
       .real("bias", &S::bias, 1.0, -100.0, 100.0,
             "Value of the bias input (NEAT 1.2.1's experiments: 1.0 on XOR, 0.5 on double pole).")
@@ -97,8 +96,8 @@ void Neat::initialize(RunContext& ctx) {
     points_ = PointPopulation::single(Point{});
   }
   // Genome::minimal numbers the sensors and outputs 1 … inputs + 1 + outputs; new nodes come after them (NEAT 1.2.1:
-  // cur_node_id = the last node id + 1). The first edition started at 1, so its first splits collided with the
-  // starter's own nodes and did nothing but disable a link.
+  // cur_node_id = the last node id + 1). Numbered from 1, the first splits would collide with the starter's own
+  // nodes and do nothing but disable a link.
   tracker_ = InnovationTracker(ctx.task.observation_size() + space.size() + 2, 1);
   population_.clear();
   species_.clear();
@@ -493,8 +492,9 @@ nlohmann::json Neat::summary_fields() const {
           {"species", species_.size()}};
 }
 
-void Neat::write_artifacts(const std::filesystem::path& out_dir) const {
-  if (champion_) std::ofstream(out_dir / "champion.dot") << champion_->genome().to_dot();
+std::vector<std::pair<std::string, std::string>> Neat::artifacts() const {
+  if (!champion_) return {};
+  return {{"champion.dot", champion_->genome().to_dot()}};
 }
 
 void register_neat(Registrar& r) {

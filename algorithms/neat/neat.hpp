@@ -1,7 +1,7 @@
 #pragma once
 // NEAT (Stanley & Miikkulainen 2002) as in the C++ distribution 1.2.1, with the paper's Table 3 parameters and
-// the point population of SBB (SPEC §6): each genome's fitness is its mean outcome G over the current points (the
-// paper's Σ_k G divided by P_size, which changes no selection).
+// the point population of SBB (docs/design.md §6): each genome's fitness is its mean outcome G over the current points
+// (the paper's Σ_k G divided by P_size, which changes no selection).
 //
 // One generation: breed the next population from the evaluated one (explicit fitness sharing, stagnation, survival
 // threshold, offspring allocation, champion copies, mutate-only and mating paths), speciate the offspring, replace
@@ -82,7 +82,7 @@ class Neat final : public Algorithm {
   double champion_fitness() const override { return champion_fitness_; }
   nlohmann::json save_state() const override;
   void load_state(const nlohmann::json& state, RunContext& ctx) override;
-  void write_artifacts(const std::filesystem::path& out_dir) const override;
+  std::vector<std::pair<std::string, std::string>> artifacts() const override;
   bool finished_early() const override { return solved_; }
   nlohmann::json summary_fields() const override;
 

@@ -129,7 +129,7 @@ std::unique_ptr<Controller> NeatPolicy::controller(int lanes) const {
 nlohmann::json NeatPolicy::to_json() const {
   nlohmann::json j = genome_.to_json();
   j["kind"] = kind();
-  if (bias_ != 1.0) j["bias"] = bias_;  // absent: 1, as every policy of the first edition
+  if (bias_ != 1.0) j["bias"] = bias_;  // absent: 1, as in policies saved before the key existed
   return j;
 }
 

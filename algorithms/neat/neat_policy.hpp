@@ -1,7 +1,7 @@
 #pragma once
 // A NEAT genome as a policy: the decoded network, one activation state per lane (recurrent links carry state from
 // one decision to the next within an episode). In a discrete action space the action is the output with the highest
-// activation (ties to the lowest action; SPEC §6); in a box each output a ∈ [0, 1] gives one value,
+// activation (ties to the lowest action; docs/design.md §6); in a box each output a ∈ [0, 1] gives one value,
 // low + (high − low) · a.
 #include "neat/genome.hpp"
 #include "neat/network.hpp"

@@ -1,7 +1,7 @@
 #pragma once
-// The network a NEAT genome decodes into (SPEC §6): sensors (inputs and a bias node holding a constant, 1 by default),
-// outputs and hidden nodes joined by the enabled connections, steepened sigmoid 1/(1 + e^(−4.924273 x)), synchronous
-// update.
+// The network a NEAT genome decodes into (docs/design.md §6): sensors (inputs and a bias node holding a constant, 1 by
+// default), outputs and hidden nodes joined by the enabled connections, steepened sigmoid 1/(1 + e^(−4.924273 x)),
+// synchronous update.
 //
 // Activation follows NEAT 1.2.1's Network::activate: in one pass every non-sensor node sums weight × activation
 // over its incoming links from nodes that are already active (sensors always are) and then all of them take their
@@ -9,9 +9,9 @@
 // activated (at most 20, NEAT's abort count). State persists across decisions, so recurrent links carry the
 // previous decision's activations; `reset` starts an episode.
 //
-// Lockstep batches (SPEC §8): `activate_batch` runs one decision for many episodes of the same network at once, node
-// activations stored node-major across padded lanes and each link applied to all lanes, simd::kWidth at a time.
-// Which nodes are active depends only on the topology and the number of passes so far, never on the inputs, so
+// Lockstep batches (docs/design.md §8): `activate_batch` runs one decision for many episodes of the same network at
+// once, node activations stored node-major across padded lanes and each link applied to all lanes, simd::kWidth at a
+// time. Which nodes are active depends only on the topology and the number of passes so far, never on the inputs, so
 // episodes that start together share the flags. Each lane's outputs equal `activate` on its inputs bit for bit.
 #include <span>
 #include <vector>

@@ -1,6 +1,6 @@
 #pragma once
-// Policy trees (paper §2.4, SPEC §5). A Node is a host: a set of symbionts, each ⟨action, program⟩. At level 0 an
-// action is atomic (a task action); at level l > 0 it is the index of a host of the frozen level l − 1 (a meta
+// Policy trees (paper §2.4, docs/design.md §5). A Node is a host: a set of symbionts, each ⟨action, program⟩. At level
+// 0 an action is atomic (a task action); at level l > 0 it is the index of a host of the frozen level l − 1 (a meta
 // action). Evaluation is top-down at every decision: the node's highest bid wins; a meta action hands the same
 // decision to the referenced lower host, until an atomic action is reached.
 #include <memory>

@@ -1,7 +1,6 @@
 #include "sbb/sbb.hpp"
 
 #include <algorithm>
-#include <fstream>
 #include <numeric>
 #include <set>
 
@@ -93,7 +92,7 @@ Sbb::Host Sbb::make_host(std::vector<std::uint64_t> members) {
 
 void Sbb::start_level(Rng& rng) {
   // Hosts of two new symbionts with different actions and random programs, grown to a random size ≤ ω with
-  // existing symbionts (SPEC §4 initialisation).
+  // existing symbionts (docs/design.md §4 initialisation).
   const int actions = level_actions();
   auto p = pool();
   hosts_.clear();
@@ -143,7 +142,7 @@ void Sbb::initialize(RunContext& ctx) {
 }
 
 void Sbb::freeze_level() {
-  // SPEC §5: the whole host population becomes the next level's action set; host index = meta action.
+  // docs/design.md §5: the whole host population becomes the next level's action set; host index = meta action.
   auto levels = std::make_shared<FrozenLevels>(*frozen_);
   std::vector<Node> nodes;
   for (const auto& h : hosts_) nodes.push_back(h.policy->root());
@@ -214,7 +213,7 @@ GenerationReport Sbb::run_generation(RunContext& ctx, int generation) {
   for (const auto& h : hosts_) live.push_back(h.id);
   ctx.evaluator.retain(live, points_.points());
 
-  // A level that ends with a solving champion can end the run (SPEC §5).
+  // A level that ends with a solving champion can end the run (docs/design.md §5).
   if (s_.stop_when_solved && (generation + 1) % s_.generations == 0)
     finished_early_ = ctx.task.has_goal() && ctx.task.solves(*champion_);
   double host_size = 0.0;
@@ -322,9 +321,9 @@ bool Sbb::continue_from(const Params& previous) {
   return true;
 }
 
-void Sbb::write_artifacts(const std::filesystem::path& out_dir) const {
-  if (!champion_) return;
-  std::ofstream(out_dir / "champion.dot") << champion_->to_dot();
+std::vector<std::pair<std::string, std::string>> Sbb::artifacts() const {
+  if (!champion_) return {};
+  return {{"champion.dot", champion_->to_dot()}};
 }
 
 void register_sbb(Registrar& r) {

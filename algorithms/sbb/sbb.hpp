@@ -1,5 +1,5 @@
 #pragma once
-// Symbiotic bid-based GP (paper §2, SPEC §4) and its hierarchical form (paper §2.4, SPEC §5).
+// Symbiotic bid-based GP (paper §2, docs/design.md §4) and its hierarchical form (paper §2.4, docs/design.md §5).
 //
 // Three populations: points (start states, from the task's routines), hosts (sets of 2…ω symbiont references) and
 // symbionts (⟨action, linear program⟩, no fitness of their own). Each generation (breeder model):
@@ -47,8 +47,8 @@ class Sbb final : public Algorithm {
   double champion_fitness() const override { return champion_fitness_; }
   nlohmann::json save_state() const override;
   void load_state(const nlohmann::json& state, RunContext& ctx) override;
-  void write_artifacts(const std::filesystem::path& out_dir) const override;
-  // A finished run can go on with more levels (SPEC §5); nothing else may change.
+  std::vector<std::pair<std::string, std::string>> artifacts() const override;
+  // A finished run can go on with more levels (docs/design.md §5); nothing else may change.
   bool continue_from(const Params& previous) override;
   // `levels`: the levels started so far.
   nlohmann::json summary_fields() const override { return {{"levels", level_ + 1}}; }

@@ -1,6 +1,6 @@
 #pragma once
-// The host and symbiont variation operators of SBB (paper §2.3, SPEC §4 step 2). A child host starts as a copy of
-// its parent's symbiont list; then
+// The host and symbiont variation operators of SBB (paper §2.3, docs/design.md §4 step 2). A child host starts as a
+// copy of its parent's symbiont list; then
 //   delete: remove a random member, repeat with probability p_md, p_md², … while size > 2;
 //   add:    add a random existing symbiont not yet a member, repeat with p_ma, p_ma², … while size < ω;
 //   modify: each member with probability p_mm (at least one) is replaced by a clone with a mutated program, whose

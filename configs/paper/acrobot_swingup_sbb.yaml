@@ -5,14 +5,14 @@ experiment:
   seed: 1
 task:
   name: acrobot_swingup      # p_pf = 0.5: half of all new points are the hanging start
-  lc: 0.5                    # SPEC §3: Table 1 prints 1.0; the paper's results need 0.5
+  lc: 0.5                    # docs/design.md §3: Table 1 prints 1.0; the paper's results need 0.5
   dt: 0.05
   substeps: 4                # 5 Hz control
   max_steps: 200             # D_max
   position_tolerance: 0.3
   velocity_tolerance: 0.3
   velocity_rule: any         # Eq. 3 as printed
-  duration_reward: faster    # SPEC §3 F_d decision
+  duration_reward: faster    # docs/design.md §3 F_d decision
   p_pf: 0.5
 algorithm:
   name: sbb

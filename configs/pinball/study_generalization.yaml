@@ -1,4 +1,4 @@
-# SBB vs hierarchical SBB vs NEAT on pinball's generalization setting (issue 11).
+# SBB vs hierarchical SBB vs NEAT on pinball's generalization setting.
 #   NEUROEVO_PLUGIN_PATH=build/plugins build/bin/neuroevo study configs/pinball/study_generalization.yaml
 name: pinball_study_generalization
 runs: 20

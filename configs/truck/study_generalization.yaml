@@ -1,4 +1,4 @@
-# SBB vs hierarchical SBB vs NEAT on the truck's generalization setting (issue 11), judged on the 100-start grid.
+# SBB vs hierarchical SBB vs NEAT on the truck's generalization setting, judged on the 100-start grid.
 #   NEUROEVO_PLUGIN_PATH=build/plugins build/bin/neuroevo study configs/truck/study_generalization.yaml
 name: truck_study_generalization
 runs: 10

@@ -23,6 +23,8 @@ std::string_view to_string(ParamType t) {
       return "string";
     case ParamType::Choice:
       return "choice";
+    case ParamType::Map:
+      return "map";
   }
   return "?";
 }
@@ -83,6 +85,11 @@ ParamSchema& ParamSchema::add_choice(std::string key, std::string def, std::vect
   return *this;
 }
 
+ParamSchema& ParamSchema::add_map(std::string key, std::string doc) {
+  add({std::move(key), ParamType::Map, std::string("{}"), {}, {}, {}, std::move(doc)});
+  return *this;
+}
+
 ParamSchema& ParamSchema::set_default(std::string_view key, ParamValue def) {
   for (auto& s : specs_) {
     if (s.key == key) {
@@ -123,6 +130,7 @@ ParamValue convert(const ParamSpec& spec, const GivenValue& given, std::string_v
     if ((spec.min && x < *spec.min) || (spec.max && x > *spec.max))
       throw ConfigError(given.where, key, fmt::format("value {} is out of range {}", given.text, spec.range_text()));
   };
+  if (given.structured && spec.type != ParamType::Map) return fail("a single value");
   switch (spec.type) {
     case ParamType::Bool: {
       bool b = false;
@@ -151,6 +159,15 @@ ParamValue convert(const ParamSpec& spec, const GivenValue& given, std::string_v
       for (const auto& c : spec.choices)
         if (c == given.text) return c;
       return fail(fmt::format("one of {}", spec.range_text()));
+    }
+    case ParamType::Map: {
+      try {
+        const YAML::Node n = YAML::Load(given.text);
+        if (n.IsMap()) return given.text;
+        if (n.IsNull()) return std::string("{}");
+      } catch (const YAML::Exception&) {
+      }
+      return fail("a map of key: value");
     }
   }
   return fail("a value");

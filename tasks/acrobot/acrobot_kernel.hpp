@@ -1,6 +1,6 @@
 #pragma once
-// The one definition of the Acrobot's physics and reward (SPEC §3), as templates over the lane type V: double for the
-// scalar reference (acrobot_dynamics.cpp, capture_region.cpp) and simd::Batch for the lockstep episode batch
+// The one definition of the Acrobot's physics and reward (docs/design.md §3), as templates over the lane type V: double
+// for the scalar reference (acrobot_dynamics.cpp, capture_region.cpp) and simd::Batch for the lockstep episode batch
 // (acrobot_task.cpp). Both instantiations perform the same IEEE operations per lane, so they agree bit for bit
 // (tests/test_acrobot.cpp checks it).
 #include <numbers>
@@ -138,7 +138,7 @@ RewardV<V> reward_terms(const CaptureRegion& region, DurationReward duration, co
       region.velocity_rule == VelocityRule::Any ? simd::either(v1 < vtol, v2 < vtol) : simd::both(v1 < vtol, v2 < vtol);
   const V partial = (V(2.0) * limit - v1 - v2) / (V(2.0) * limit);
   r.fv = select(simd::either(simd::negate(in_window), too_fast), zero, select(small, one, partial));
-  // Eq. 4 (SPEC §3 F_d: a faster arrival scores more unless as_printed)
+  // Eq. 4 (docs/design.md §3 F_d: a faster arrival scores more unless as_printed)
   const V dm(static_cast<double>(d_max));
   const V fd = duration == DurationReward::Faster ? (dm - ts) / dm : ts / dm;
   r.fd = select(r.fv == one, fd, zero);

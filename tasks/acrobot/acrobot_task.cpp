@@ -193,7 +193,7 @@ SettingsSchema<Settings> settings(Variant v) {
       .real("l1", member(&S::physics, &P::l1), 1.0, 0.01, 100.0, "Length of link 1 (m), Table 1.")
       .real("l2", member(&S::physics, &P::l2), 1.0, 0.01, 100.0, "Length of link 2 (m), Table 1.")
       .real("lc", member(&S::physics, &P::lc1), 0.5, 0.01, 100.0,
-            "Distance to each link's centre of mass (m); Table 1 prints 1.0 (SPEC §3).")
+            "Distance to each link's centre of mass (m); Table 1 prints 1.0 (docs/design.md §3).")
       .real("i1", member(&S::physics, &P::i1), 1.0, 0.001, 100.0, "Moment of inertia of link 1, Table 1.")
       .real("i2", member(&S::physics, &P::i2), 1.0, 0.001, 100.0, "Moment of inertia of link 2, Table 1.")
       .real("g", member(&S::physics, &P::g), 9.8, 0.0, 100.0, "Gravitational acceleration, Table 1.")
@@ -202,7 +202,7 @@ SettingsSchema<Settings> settings(Variant v) {
                "Integration steps per decision (5 Hz control at dt = 0.05).")
       .integer("max_steps", &S::max_steps, 200, 1, 100000, "D_max: decisions per episode at most, Table 1.")
       .flag("clip_velocity", member(&S::physics, &P::clip_velocity), false,
-            "Clip velocities to Gymnasium's 4π and 9π rad/s (SPEC §3: off).")
+            "Clip velocities to Gymnasium's 4π and 9π rad/s (docs/design.md §3: off).")
       .real("position_tolerance", member(&S::region, &C::position_tolerance), 0.3, 0.0, 3.2,
             "Capture region: θ1 and θ1+θ2 within π/2 ± this (rad).")
       .real("velocity_tolerance", member(&S::region, &C::velocity_tolerance), 0.3, 0.0, 100.0,
@@ -211,11 +211,11 @@ SettingsSchema<Settings> settings(Variant v) {
             "Eq. 3: F_v = 0 when a velocity exceeds this (rad/s).")
       .choice("velocity_rule", member(&S::region, &C::velocity_rule), "any",
               std::vector<std::pair<std::string, VelocityRule>>{{"any", VelocityRule::Any}, {"all", VelocityRule::All}},
-              "Eq. 3 'small': any = |θ̇1|<tol or |θ̇2|<tol as printed; all = both (SPEC §3).")
+              "Eq. 3 'small': any = |θ̇1|<tol or |θ̇2|<tol as printed; all = both (docs/design.md §3).")
       .choice("duration_reward", &S::duration, "faster",
               std::vector<std::pair<std::string, DurationReward>>{{"faster", DurationReward::Faster},
                                                                   {"as_printed", DurationReward::AsPrinted}},
-              "Eq. 4: faster = (D_max − t_s)/D_max (SPEC decision); as_printed = t_s/D_max.")
+              "Eq. 4: faster = (D_max − t_s)/D_max (docs/design.md §3); as_printed = t_s/D_max.")
       .real("p_pf", &S::p_pf, 0.5, 0.0, 1.0, "Probability a new point is the swing-up start (§3.5).")
       .real("offset", &S::offset, 0.05, 0.0, 3.2, "Offspring point: parent θ1 ± this (rad), sign at random (§3.5).")
       .real("start_theta1", &S::start_theta1, kHanging, 0.0, kTwoPi,

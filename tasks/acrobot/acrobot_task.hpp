@@ -1,5 +1,5 @@
 #pragma once
-// The Acrobot handstand family (paper §3, SPEC §3):
+// The Acrobot handstand family (paper §3, docs/design.md §3):
 //   acrobot_handstand       the bare task (dynamics + reward) from a caller-chosen start
 //   acrobot_swingup         point population biased to the hanging start (p_pf = 0.5)
 //   acrobot_generalization  uniform starts (p_pf = 0), judged on 200 equally spaced starts

@@ -1,11 +1,11 @@
 #pragma once
-// The capture region and the per-decision reward of the handstand task (paper Eqs. 2–5, SPEC §3).
+// The capture region and the per-decision reward of the handstand task (paper Eqs. 2–5, docs/design.md §3).
 #include "acrobot/acrobot_dynamics.hpp"
 
 namespace neuroevo::acrobot {
 
 enum class VelocityRule { Any, All };             // Eq. 3 as printed ("or") / both velocities small
-enum class DurationReward { Faster, AsPrinted };  // SPEC §3 F_d decision / t_s / D_max as printed
+enum class DurationReward { Faster, AsPrinted };  // docs/design.md §3 F_d decision / t_s / D_max as printed
 
 // Values and defaults come from the task's settings (acrobot_task.cpp).
 struct CaptureRegion {

@@ -6,7 +6,7 @@
 // before reading the output. Here each pattern is a trial of the episode: with `flush` (the default) the policy
 // forgets its state when the next pattern begins (EpisodeBatch::new_trial), and each pattern is held for `hold`
 // decisions (one synchronous pass each) whose last output counts, the relaxed output of every network not deeper than
-// `hold`. Without `flush`, state runs on from one pattern into the next (the first edition). The action is a box of
+// `hold`. Without `flush`, state runs on from one pattern into the next. The action is a box of
 // one value in [0, 1] (the network's output); XOR has no start distribution: every episode is the same four patterns.
 #include <algorithm>
 #include <array>

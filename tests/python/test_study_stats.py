@@ -148,10 +148,6 @@ class PerTestStart(unittest.TestCase):
             self.assertAlmostEqual(result["population"]["per_arm"]["b"]["mean"], 100 * (4 / 8 + 1 / 8) / 2)
 
 
-if __name__ == "__main__":
-    unittest.main()
-
-
 class AgainstThePaper(unittest.TestCase):
     @staticmethod
     def result(measures):
@@ -186,3 +182,7 @@ class TestStartMaps(unittest.TestCase):
         xs, ys = [25, 25, 25, 50], [0, 0, 0, 0]
         rate, counted = [1.0, 0.5, 0.0, 0.25], [True, True, False, True]
         self.assertEqual(sorted(sa.location_means(xs, ys, rate, counted)), [(25, 0, 0.75), (50, 0, 0.25)])
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -68,6 +68,15 @@ void load_text(const std::string& text, const std::filesystem::path& file, Exper
     for (const auto& item : kv.second) {
       if (!item.first.IsScalar()) throw ConfigError(where(file, item.first.Mark()), name, "expected a key name");
       const auto key = item.first.as<std::string>();
+      if (item.second.IsMap() || item.second.IsSequence()) {
+        // Kept as flow text; only a map key accepts it (ParamSchema::resolve says so for any other).
+        YAML::Emitter flow;
+        flow.SetMapFormat(YAML::Flow);
+        flow.SetSeqFormat(YAML::Flow);
+        flow << item.second;
+        (*section)[key] = GivenValue{flow.c_str(), where(file, item.first.Mark()), true};
+        continue;
+      }
       if (!item.second.IsScalar())
         throw ConfigError(where(file, item.second.Mark()), fmt::format("{}.{}", name, key), "expected a single value");
       (*section)[key] = GivenValue{item.second.Scalar(), where(file, item.first.Mark())};

@@ -307,9 +307,9 @@ class SingleRun {
         ms(t.wait_seconds));
   }
 
-  // SPEC §2 evaluations_to_solve: the evaluator sees solving outcomes on the success point among the training points;
-  // a champion that solves it without that point being in the sample, or that passes a task's goal test of its own
-  // (Task::solves), is caught here, once per generation (diagnostic episodes, not counted in `episodes`).
+  // docs/design.md §2 evaluations_to_solve: the evaluator sees solving outcomes on the success point among the training
+  // points; a champion that solves it without that point being in the sample, or that passes a task's goal test of its
+  // own (Task::solves), is caught here, once per generation (diagnostic episodes, not counted in `episodes`).
   void check_solution() {
     if (!evaluator_.counts().evaluations_to_solve && task_->has_goal() && task_->solves(algorithm_->champion()))
       evaluator_.record_solution();
@@ -327,7 +327,7 @@ class SingleRun {
     return solved;
   }
 
-  // Generalization read three ways (issue 10): the champion's count of counted test points solved, the mean count
+  // Generalization read three ways: the champion's count of counted test points solved, the mean count
   // over the final population, and the union over it (points solved by at least one member); plus, per test point,
   // how many members solve it (population_test.csv).
   void judge_population(nlohmann::json& s) {
@@ -414,7 +414,7 @@ class SingleRun {
   nlohmann::json finish(int generation, double wall) {
     const Policy& champion = algorithm_->champion();
     write_json_atomic(dir_ / "champion.json", champion.to_json());
-    algorithm_->write_artifacts(dir_);
+    for (const auto& [name, content] : algorithm_->artifacts()) write_file_atomic(dir_ / name, content);
     const auto& c = evaluator_.counts();
     nlohmann::json s = {{"algorithm", resolved_.algorithm_name},
                         {"task", resolved_.task_name},
@@ -487,7 +487,7 @@ ExperimentPlan plan_experiment(const RunOptions& options, const Registry& regist
   const bool resuming = options.resume.has_value();
   if (resuming && options.from) throw UsageError("--resume and --from: give one");
   if (resuming) {
-    if (!options.config.empty() || options.seed || options.out)
+    if (!options.config.empty() || options.config_text || options.seed || options.out)
       throw UsageError(
           "--resume continues a run with the config it was started with: give no CONFIG, --seed or --out "
           "(--threads is allowed: it never changes a result; --set only for changes the algorithm accepts)");
@@ -508,8 +508,12 @@ ExperimentPlan plan_experiment(const RunOptions& options, const Registry& regist
       for (const auto& s : options.sets) apply_override(config, s);
     }
   } else {
-    if (options.config.empty()) throw UsageError("run: give a CONFIG.yaml (or --resume DIR)");
-    config = load_experiment_config(options.config);
+    if (options.config_text) {
+      config = parse_experiment_config(*options.config_text, options.config.empty() ? "<config>" : options.config);
+    } else {
+      if (options.config.empty()) throw UsageError("run: give a CONFIG.yaml (or --resume DIR)");
+      config = load_experiment_config(options.config);
+    }
     for (const auto& s : options.sets) apply_override(config, s);
     if (options.seed) config.experiment["seed"] = GivenValue{std::to_string(*options.seed), "--seed"};
     if (options.out) config.experiment["output"] = GivenValue{options.out->string(), "--out"};

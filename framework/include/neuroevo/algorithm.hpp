@@ -59,8 +59,9 @@ class Algorithm {
   virtual bool continue_from(const Params& /*previous*/) { return false; }
   // Extra fields for summary.json (e.g. the champion's size; a hierarchical algorithm's `levels`, 1 otherwise).
   virtual nlohmann::json summary_fields() const { return nlohmann::json::object(); }
-  // Optional extra files (e.g. a policy-tree drawing) written next to champion.json.
-  virtual void write_artifacts(const std::filesystem::path& /*out_dir*/) const {}
+  // Optional extra files (e.g. a policy-tree drawing) for the runner to write next to champion.json, as (file name,
+  // content) pairs; the runner writes each atomically, as it writes every file.
+  virtual std::vector<std::pair<std::string, std::string>> artifacts() const { return {}; }
 };
 
 }  // namespace neuroevo

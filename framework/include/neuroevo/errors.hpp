@@ -1,5 +1,5 @@
 #pragma once
-// The two kinds of failure the command line distinguishes (SPEC §2 exit codes):
+// The two kinds of failure the command line distinguishes (docs/design.md §2 exit codes):
 //  - UsageError: the user gave something wrong (config key, value, file, plug-in, checkpoint): exit code 2;
 //  - anything else thrown at run time: exit code 1.
 #include <stdexcept>

@@ -2,6 +2,9 @@
 // Parameter schemas: every task and algorithm declares its parameters (key, type, default, allowed range, one-line
 // doc). The schema drives `neuroevo describe`, validates configs (unknown keys, wrong types and out-of-range values
 // are errors naming where and which key) and fills in defaults, recording which keys fell back to them.
+//
+// Values are scalars, but for the map type: a YAML map (`kwargs: {render_mode: rgb_array}`) that a task hands on as
+// keyword arguments (the Gymnasium bridge), kept as its YAML flow text.
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -15,9 +18,10 @@
 
 namespace neuroevo {
 
-enum class ParamType { Bool, Int, Double, String, Choice };
+enum class ParamType { Bool, Int, Double, String, Choice, Map };
 std::string_view to_string(ParamType t);
 
+// A Map value is held as its YAML flow text ("{a: 1, b: [2, 3]}").
 using ParamValue = std::variant<bool, std::int64_t, double, std::string>;
 std::string format_value(const ParamValue& v);
 
@@ -35,8 +39,9 @@ struct ParamSpec {
 
 // A value as given by the user, before it is checked against a schema.
 struct GivenValue {
-  std::string text;   // the scalar as written
-  std::string where;  // "configs/x.yaml:12" or "--set task.lc=1.0"
+  std::string text;         // the scalar as written (a map or a list: its YAML flow text)
+  std::string where;        // "configs/x.yaml:12" or "--set task.lc=1.0"
+  bool structured = false;  // written as a map or a list, which only a Map key accepts
 };
 using GivenValues = std::map<std::string, GivenValue>;
 
@@ -49,6 +54,8 @@ class ParamSchema {
   ParamSchema& add_double(std::string key, double def, double min, double max, std::string doc);
   ParamSchema& add_string(std::string key, std::string def, std::string doc);
   ParamSchema& add_choice(std::string key, std::string def, std::vector<std::string> choices, std::string doc);
+  // A YAML map (default: the empty map "{}"); given as a map in a file or as its flow text on the command line.
+  ParamSchema& add_map(std::string key, std::string doc);
   // Changes the default of an existing key (a task variant that shares its parent's schema).
   ParamSchema& set_default(std::string_view key, ParamValue def);
 

@@ -16,7 +16,9 @@
 // 2: Task API with action spaces and optional capabilities; Registrar entry point; settings declared once.
 // 3: trials within an episode (EpisodeBatch::new_trial, Controller::flush), task-defined goals.
 // 4: Evaluator gains an episode backend (the host's MPI distribution) and simulate().
-#define NEUROEVO_PLUGIN_ABI_VERSION 4u
+// 5: map-valued parameters (ParamType::Map, GivenValue::structured); Algorithm::artifacts() replaces
+//    write_artifacts (the runner writes the files).
+#define NEUROEVO_PLUGIN_ABI_VERSION 5u
 
 #define NEUROEVO_PLUGIN(fn)                                                                                 \
   extern "C" __attribute__((visibility("default"))) std::uint32_t neuroevo_plugin_abi_version() {           \

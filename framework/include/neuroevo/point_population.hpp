@@ -1,5 +1,5 @@
 #pragma once
-// The point population (paper §2.2.1, SPEC §3): a fixed number of start points, each with a stable id; each
+// The point population (paper §2.2.1, docs/design.md §3): a fixed number of start points, each with a stable id; each
 // generation `replace` removes `gap` points chosen uniformly at random and adds as many new ones made by the task's
 // offspring routine from the surviving points. It draws from the task's start distribution (Task::starts).
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// Seeded random streams (SPEC §8). Every random draw in neuroevo comes from an Rng that is either passed in
+// Seeded random streams (docs/design.md §8). Every random draw in neuroevo comes from an Rng that is either passed in
 // explicitly or derived from (run seed, keys...) with `stream`, so a result depends only on the config and the seed,
 // never on the thread count or on the order in which parallel work finishes.
 //

@@ -58,6 +58,13 @@ class SettingsSchema {
     return bind_as(std::move(key), field, [](const Params& p, const std::string& k) { return p.get_string(k); });
   }
 
+  // A YAML map, bound as its flow text (a std::string member).
+  template <class Field>
+  SettingsSchema& map(std::string key, Field field, std::string doc) {
+    schema_.add_map(key, std::move(doc));
+    return bind_as(std::move(key), field, [](const Params& p, const std::string& k) { return p.get_string(k); });
+  }
+
   // A choice among named values of any type (an enum): `options` pairs each name with its value.
   template <class Field, class E>
   SettingsSchema& choice(std::string key, Field field, const std::string& def,

@@ -1,5 +1,5 @@
 #pragma once
-// Lane-generic arithmetic for the lockstep kernels (SPEC §8, docs/performance.md).
+// Lane-generic arithmetic for the lockstep kernels (docs/design.md §8, docs/performance.md).
 //
 // A kernel is written once as a template over its value type V and instantiated twice: V = double is the scalar
 // reference, V = simd::Batch (xsimd, as many doubles as the target's widest vector register) is the vectorised path.

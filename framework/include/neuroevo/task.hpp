@@ -6,16 +6,16 @@
 // tasks that have them implement:
 //   starts()         a start distribution (initial points, offspring of surviving points, a test set): what a point
 //                    population draws from (SBB, NEAT). A task without one runs every episode from its own start.
-//   success_point()  the start whose solved outcome means the task is solved (SPEC §2 `solved`).
+//   success_point()  the start whose solved outcome means the task is solved (docs/design.md §2 `solved`).
 //   has_goal(), solves()  the goal as a test of its own, for a task whose training episodes never say "solved" (the
 //                    non-Markov double pole); by default the goal is the success point's episode.
 //   report()         values for a champion after training: metrics for summary.json, named tables (the runner writes
 //                    each as <name>.csv) and a headline. A task never writes files itself.
 //
-// Episodes run as batches in lockstep (SPEC §8): `Task::start` opens one EpisodeBatch for many start points, whose
-// observations are stored structure-of-arrays (one contiguous column per observation feature across lanes), and every
-// `step` advances all lanes that are still running. A single episode is a batch of one, so there is one definition of
-// each task's dynamics.
+// Episodes run as batches in lockstep (docs/design.md §8): `Task::start` opens one EpisodeBatch for many start points,
+// whose observations are stored structure-of-arrays (one contiguous column per observation feature across lanes), and
+// every `step` advances all lanes that are still running. A single episode is a batch of one, so there is one
+// definition of each task's dynamics.
 #include <cstdint>
 #include <memory>
 #include <optional>

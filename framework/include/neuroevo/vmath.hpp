@@ -1,6 +1,6 @@
 #pragma once
 // sin, cos, exp and log for the lockstep kernels, written once for the scalar reference (double) and the vector path
-// (simd::Batch) from the primitives of neuroevo/simd.hpp, so both give the same bits on every lane (SPEC §8).
+// (simd::Batch) from the primitives of neuroevo/simd.hpp, so both give the same bits on every lane (docs/design.md §8).
 //
 // The algorithms are the classic fdlibm ones (Sun Microsystems, 1993): Cody–Waite reduction and minimax
 // polynomials on a reduced interval. Accuracy against glibc is checked in tests/test_vmath.cpp (within 2 ulp on the

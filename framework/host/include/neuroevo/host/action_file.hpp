@@ -1,7 +1,7 @@
 #pragma once
-// Action files for `neuroevo simulate` (SPEC §2): one action per line, named by its label in the task's discrete
-// action space (the Acrobot: -1, 0 or 1), or for a box task a number per dimension separated by commas (the truck's
-// steering angle, "0.35"); blank lines and lines starting with '#' are skipped.
+// Action files for `neuroevo simulate` (docs/design.md §2): one action per line, named by its label in the task's
+// discrete action space (the Acrobot: -1, 0 or 1), or for a box task a number per dimension separated by commas (the
+// truck's steering angle, "0.35"); blank lines and lines starting with '#' are skipped.
 #include <istream>
 #include <string>
 #include <vector>

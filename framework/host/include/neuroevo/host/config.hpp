@@ -1,8 +1,9 @@
 #pragma once
-// YAML experiments (SPEC §2; host side, not part of the plug-in SDK). A file has the sections `experiment`, `task`
-// and `algorithm` (each a map of scalar keys; `task.name` and `algorithm.name` pick the plug-ins) and may start from
-// another file with `extends: path` (relative to the file; the extending file's keys win). `--set section.key=value`
-// overrides one key. Every value remembers where it came from, so an error names the file, line and key.
+// YAML experiments (docs/design.md §2; host side, not part of the plug-in SDK). A file has the sections `experiment`,
+// `task` and `algorithm` (each a map of scalar keys; `task.name` and `algorithm.name` pick the plug-ins) and may start
+// from another file with `extends: path` (relative to the file; the extending file's keys win). `--set
+// section.key=value` overrides one key. Every value remembers where it came from, so an error names the file, line and
+// key.
 //
 // The framework adds one key to the task section of every task with a box action space: `action_levels: K` puts the
 // task behind the discretization adapter (discretize.hpp), K levels per dimension, so a discrete-action algorithm

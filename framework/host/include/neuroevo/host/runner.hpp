@@ -10,7 +10,8 @@
 // Output folder (one per run; with experiment.runs > 1 the folder holds run-000, run-001, ... and runs.json):
 //   config.yaml       the fully resolved config          generations.csv  one row per generation
 //   checkpoint.json   state to resume from               champion.json    the champion policy (loadable)
-//   summary.json      the result (SPEC §2)               plus the task's tables (<name>.csv) and algorithm files
+//   summary.json      the result (docs/design.md §2)               plus the task's tables (<name>.csv) and algorithm
+//   files
 #include <atomic>
 #include <cstdint>
 #include <filesystem>
@@ -29,7 +30,10 @@
 namespace neuroevo {
 
 struct RunOptions {
-  std::filesystem::path config;                 // empty when resuming
+  std::filesystem::path config;  // empty when resuming
+  // The config as YAML text instead of a file (the Python package's dicts); it cannot `extends` another file, and
+  // `config`, when given, only names it in messages.
+  std::optional<std::string> config_text;
   std::vector<std::string> sets;                // --set section.key=value
   std::optional<std::uint64_t> seed;            // --seed
   std::optional<int> threads;                   // --threads
