@@ -77,7 +77,7 @@ endif()
 if(NEUROEVO_HAVE_PYTHON)
   message(STATUS "neuroevo: Python package and Python tasks for ${Python_EXECUTABLE} (${Python_VERSION})")
 else()
-  message(STATUS "neuroevo: built without the Python package (no pybind11-dev or python3-dev)")
+  message(STATUS "neuroevo: built without the Python package (NEUROEVO_PYTHON=OFF, or no pybind11-dev or python3-dev)")
 endif()
 
 add_library(neuroevo_warnings INTERFACE)

@@ -4,8 +4,8 @@
     PYTHONPATH=build/python:tests/python benchmarks/python_bridge.py [--episodes N] [--env module:Class | --gym ID]
         [--json FILE]
 
-"direct": a Python loop that resets N environments with seeds and steps each to its end with a fixed action
-pattern (the least a caller of the environment pays). "bridge": a neuroevo random_search run on the same
+"direct": a Python loop that resets one environment with a seed per episode and steps it to the episode's end with
+a fixed action pattern (the least a caller of the environment pays). "bridge": a neuroevo random_search run on the same
 environment, one thread, where C++ drives the episodes through the bridge; decisions are summary.json's
 simulation_steps, time is its wall_seconds (everything: the C++ policies, the run's bookkeeping, the bridge).
 Prints both rates and the bridge's cost per decision beyond the environment's own.
@@ -21,9 +21,9 @@ import neuroevo
 
 
 def direct(make, episodes, max_steps, discrete):
+    env = make()  # one environment, reset with a seed per episode (the bridge pools its environments too)
     steps, start = 0, time.perf_counter()
     for i in range(episodes):
-        env = make()
         env.reset(seed=i)
         for t in range(max_steps):
             action = (i + t) % 2 if discrete else [0.0]

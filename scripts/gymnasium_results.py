@@ -21,8 +21,8 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 
 
 def run_all(configs, out, seeds):
-    for config in configs:
-        for seed in range(1, seeds + 1):
+    for seed in range(1, seeds + 1):  # every config's seed 1 first, then seed 2, ...
+        for config in configs:
             folder = out / config.stem / f"seed-{seed}"
             if (folder / "summary.json").exists():
                 continue

@@ -516,6 +516,7 @@ class PyTask final : public Task, public Starts {
   Point offspring_point(std::span<const Point> /*survivors*/, Rng& rng) const override { return initial_point(rng); }
   std::vector<Point> test_points() const override {
     std::vector<Point> points;
+    points.reserve(static_cast<std::size_t>(s_.test_seeds));
     for (int i = 0; i < s_.test_seeds; ++i)
       points.push_back({{static_cast<double>(kTestSeedBase + static_cast<std::uint64_t>(i))}});
     return points;

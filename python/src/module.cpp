@@ -211,7 +211,7 @@ py::dict run(std::optional<std::string> config, std::optional<std::string> confi
 }
 
 int study(std::optional<std::string> file, std::optional<std::string> out, std::optional<int> jobs,
-          std::optional<int> runs, std::optional<std::string> analyze, std::string program) {
+          std::optional<int> runs, std::optional<std::string> analyze, const std::string& program) {
   cli::StudyOptions options;
   if (file) options.file = *file;
   if (out) options.out = *out;
@@ -335,12 +335,13 @@ struct PyPolicy {
   ActionSpace space(std::optional<std::vector<double>> low, std::optional<std::vector<double>> high) const {
     if (low.has_value() != high.has_value()) throw UsageError("act: give both low and high for a box, or neither");
     if (low) {
-      const ActionSpace box = ActionSpace::box(*low, *high);
+      ActionSpace box = ActionSpace::box(*low, *high);
       if (!policy->supports(box))
         throw UsageError(fmt::format("act: a {} policy cannot act in {}", policy->kind(), box.describe()));
       return box;
     }
     std::vector<double> labels;
+    labels.reserve(static_cast<std::size_t>(policy->action_count()));
     for (int k = 0; k < policy->action_count(); ++k) labels.push_back(k);
     ActionSpace discrete = ActionSpace::discrete(std::move(labels));
     if (!policy->supports(discrete))
