@@ -572,6 +572,15 @@ SettingsSchema<PySettings> common(SettingsSchema<PySettings> s) {
   return s;
 }
 
+// The factory of task `kind`: refuses an empty target with `missing`, starts Python if need be, builds the task.
+auto factory(const char* kind, const char* missing) {
+  return [kind, missing](const PySettings& s) -> std::unique_ptr<Task> {
+    if (s.target.empty()) throw UsageError(fmt::format("task {}: {}", kind, missing));
+    ensure_python();
+    return std::make_unique<PyTask>(kind, s);
+  };
+}
+
 void register_python_tasks(Registrar& r) {
   SettingsSchema<PySettings> py_task;
   py_task.text("class", &PySettings::target, "", "The environment class, as module:Class (Gymnasium's API).")
@@ -580,21 +589,13 @@ void register_python_tasks(Registrar& r) {
             "with one row per environment, single_observation_space and single_action_space.");
   py_task = common(std::move(py_task));
   r.add_task("python", "A task written in Python with Gymnasium's API (task.class: module:Class)", py_task,
-             [](const PySettings& s) -> std::unique_ptr<Task> {
-               if (s.target.empty()) throw UsageError("task python: give task.class (module:Class)");
-               ensure_python();
-               return std::make_unique<PyTask>("python", s);
-             });
+             factory("python", "give task.class (module:Class)"));
 
   SettingsSchema<PySettings> gym;
   gym.text("id", &PySettings::target, "", "The Gymnasium environment id (CartPole-v1, Pendulum-v1, ...).");
   gym = common(std::move(gym));
   r.add_task("gymnasium", "Any Gymnasium environment, gymnasium.make(task.id, **task.kwargs)", gym,
-             [](const PySettings& s) -> std::unique_ptr<Task> {
-               if (s.target.empty()) throw UsageError("task gymnasium: give task.id (e.g. CartPole-v1)");
-               ensure_python();
-               return std::make_unique<PyTask>("gymnasium", s);
-             });
+             factory("gymnasium", "give task.id (e.g. CartPole-v1)"));
 }
 
 }  // namespace
