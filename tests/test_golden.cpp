@@ -9,6 +9,7 @@
 // of the stored generations.csv.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 
 #include "support/cli.hpp"
@@ -17,34 +18,46 @@ using namespace neuroevo::test;
 
 namespace {
 
-// generations.csv without its wall_seconds column.
+// Columns of generations.csv added after the stored outputs were written: the training points' spread (measurements
+// of the run, never a change of it).
+const std::vector<std::string> kAddedColumns{"points_distinct", "points_test_coverage", "points_theta1_sd"};
+
+// generations.csv without its wall_seconds column and the columns added since.
 std::vector<std::string> rows_without_wall(const std::filesystem::path& file) {
   std::istringstream in(slurp(file));
   std::string line;
   std::vector<std::string> rows;
-  std::size_t wall = std::string::npos;
+  std::vector<std::uint8_t> dropped;
+  bool wall = false;
   while (std::getline(in, line)) {
     std::vector<std::string> cells;
     std::stringstream ls(line);
     std::string cell;
     while (std::getline(ls, cell, ',')) cells.push_back(cell);
     if (rows.empty()) {
-      for (std::size_t i = 0; i < cells.size(); ++i)
-        if (cells[i] == "wall_seconds") wall = i;
-      EXPECT_NE(wall, std::string::npos) << file;
+      for (const auto& c : cells) {
+        const bool added = std::find(kAddedColumns.begin(), kAddedColumns.end(), c) != kAddedColumns.end();
+        wall = wall || c == "wall_seconds";
+        dropped.push_back(c == "wall_seconds" || added ? 1 : 0);
+      }
+      EXPECT_TRUE(wall) << file;
     }
-    if (wall < cells.size()) cells.erase(cells.begin() + static_cast<std::ptrdiff_t>(wall));
     std::string joined;
-    for (const auto& c : cells) joined += c + ",";
+    for (std::size_t i = 0; i < cells.size(); ++i)
+      if (i >= dropped.size() || dropped[i] == 0) joined += cells[i] + ",";
     rows.push_back(joined);
   }
   return rows;
 }
 
 // Summary fields added after the stored outputs were written: the generalization figures (the test set read three
-// ways).
-const std::vector<std::string> kAddedFields{"test_counted", "test_champion_solved", "test_population_size",
-                                            "test_population_mean_solved", "test_population_union_solved"};
+// ways) and whether each frozen level holds its champion.
+const std::vector<std::string> kAddedFields{"test_counted",
+                                            "test_champion_solved",
+                                            "test_population_size",
+                                            "test_population_mean_solved",
+                                            "test_population_union_solved",
+                                            "level_champions_frozen"};
 
 // summary.json as the stored outputs hold it: without the fields added since.
 nlohmann::json stored_fields_of_summary(const std::filesystem::path& dir) {

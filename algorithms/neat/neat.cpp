@@ -62,12 +62,17 @@ SettingsSchema<Settings> settings() {
             "Stop at the first genome that solves the task's success point; it becomes the champion.")
       .flag("fresh_points", &S::fresh_points, false,
             "Every generation all points are new draws of the task's start distribution (point_gap 0); not in NEAT "
-            "1.2.1 (docs/decisions.md).")
-      .finish([](const S& x) {
-        PointPopulation::check_sizes(x.point_size, x.point_gap, "neat");
-        if (x.fresh_points && x.point_gap != 0)
-          throw UsageError("neat: fresh_points replaces every point each generation; set point_gap: 0");
-      });
+            "1.2.1 (docs/decisions.md).");
+  add_point_rules(s, &S::point_rules);
+  s.finish([](const S& x) {
+    PointPopulation::check_sizes(x.point_size, x.point_gap, "neat");
+    if (x.fresh_points && x.point_gap != 0)
+      throw UsageError("neat: fresh_points replaces every point each generation; set point_gap: 0");
+    if (x.fresh_points && !x.point_rules.is_default())
+      throw UsageError(
+          "neat: fresh_points replaces every point each generation, so point_fresh, point_parent and point_removal "
+          "do nothing; leave them at their defaults");
+  });
   return s;
 }
 
@@ -88,7 +93,10 @@ void Neat::initialize(RunContext& ctx) {
     points_ = PointPopulation(*ctx.task.starts(), s_.point_size, point_rng);
   } else {
     // A task without start points runs one fixed episode per genome.
-    if (s_.fresh_points) throw UsageError("neat: fresh_points draws new start points, and this task has none");
+    if (s_.fresh_points || !s_.point_rules.is_default())
+      throw UsageError(
+          "neat: fresh_points, point_fresh, point_parent and point_removal act on start points, and this task has "
+          "none");
     if (s_.point_size != 1 || s_.point_gap != 0)
       throw UsageError(
           "neat: this task has no start points (every episode is the same): set algorithm.point_population: 1 and "
@@ -359,10 +367,11 @@ GenerationReport Neat::run_generation(RunContext& ctx, int generation) {
     if (s_.fresh_points)
       points_.renew(starts_of(ctx.task, "neat"), point_rng);
     else if (s_.point_gap > 0)
-      points_.replace(starts_of(ctx.task, "neat"), s_.point_gap, point_rng);
+      points_.replace(starts_of(ctx.task, "neat"), s_.point_gap, point_rng, s_.point_rules);
   }
   const std::uint64_t evaluations_before = ctx.evaluator.counts().evaluations;
   const OutcomeTable table = evaluate(ctx);
+  if (s_.point_rules.needs_keys()) points_.score(table, starts_of(ctx.task, "neat"));
   std::size_t best = 0;
   double mean = 0.0;
   for (std::size_t i = 0; i < population_.size(); ++i) {

@@ -35,6 +35,7 @@ struct Settings {
   double bias;
   bool stop_when_solved;
   bool fresh_points = false;
+  PointRules point_rules;  // point_fresh, point_parent, point_removal (the SBB code family's point rules)
 };
 
 // NEAT's parameters bound to Settings (Table 3).
@@ -80,6 +81,7 @@ class Neat final : public Algorithm {
   std::vector<std::uint64_t> population_ids() const override;
   std::optional<std::uint64_t> champion_id() const override { return champion_id_; }
   double champion_fitness() const override { return champion_fitness_; }
+  std::vector<Point> training_points() const override { return points_.values(); }
   nlohmann::json save_state() const override;
   void load_state(const nlohmann::json& state, RunContext& ctx) override;
   std::vector<std::pair<std::string, std::string>> artifacts() const override;

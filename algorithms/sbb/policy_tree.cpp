@@ -4,6 +4,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -12,11 +13,15 @@
 
 namespace neuroevo::sbb {
 
-PolicyTree::PolicyTree(std::shared_ptr<const FrozenLevels> below, Node root, int observation_size, int num_actions)
+PolicyTree::PolicyTree(std::shared_ptr<const FrozenLevels> below, Node root, int observation_size, int num_actions,
+                       std::shared_ptr<WinLog> wins)
     : below_(std::move(below)),
       root_(std::move(root)),
       observation_size_(observation_size),
-      num_actions_(num_actions) {}
+      num_actions_(num_actions),
+      wins_(std::move(wins)) {
+  if (wins_ && wins_->size() != root_.members.size()) throw std::logic_error("PolicyTree: a win log of another size");
+}
 
 void PolicyTree::act(const Observations& obs, std::span<const std::uint8_t> active, std::span<int> actions) const {
   std::vector<int> lanes;
@@ -50,6 +55,8 @@ void PolicyTree::decide_lanes(const Node& node, int level, const Observations& o
       winner[i] = higher ? index : winner[i];
     }
   }
+  if (wins_ && &node == &root_ && wins_->recording.load(std::memory_order_relaxed))
+    for (std::size_t i = 0; i < n; ++i) wins_->mark(static_cast<std::size_t>(winner[i]));
   auto action_of = [&](std::size_t i) { return node.members[static_cast<std::size_t>(winner[i])].action; };
   if (level == 0) {
     for (std::size_t i = 0; i < n; ++i) actions[static_cast<std::size_t>(lanes[i])] = action_of(i);

@@ -3,6 +3,7 @@
 // 0 an action is atomic (a task action); at level l > 0 it is the index of a host of the frozen level l − 1 (a meta
 // action). Evaluation is top-down at every decision: the node's highest bid wins; a meta action hands the same
 // decision to the referenced lower host, until an atomic action is reached.
+#include <atomic>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,9 +34,25 @@ nlohmann::json levels_to_json(const FrozenLevels& levels);
 // Level 0's actions are the task's `num_actions`; level l's are the hosts of level l − 1.
 FrozenLevels levels_from_json(const nlohmann::json& j, int registers, int num_actions);
 
+// Which members of a host have won a bid at its root (SCM's team::_active), marked by PolicyTree::act while
+// `recording` is on: SBB turns it on for its training evaluations only, so test episodes never count. Marks from
+// several threads are a set union, the same at any thread count.
+class WinLog {
+ public:
+  explicit WinLog(std::size_t members) : won_(members) {}
+  void mark(std::size_t member) { won_[member].store(1, std::memory_order_relaxed); }
+  bool won(std::size_t member) const { return won_[member].load(std::memory_order_relaxed) != 0; }
+  std::size_t size() const { return won_.size(); }
+  std::atomic<bool> recording{false};
+
+ private:
+  std::vector<std::atomic<std::uint8_t>> won_;
+};
+
 class PolicyTree final : public StatelessPolicy {
  public:
-  PolicyTree(std::shared_ptr<const FrozenLevels> below, Node root, int observation_size, int num_actions);
+  PolicyTree(std::shared_ptr<const FrozenLevels> below, Node root, int observation_size, int num_actions,
+             std::shared_ptr<WinLog> wins = nullptr);
 
   std::string kind() const override { return "sbb_policy_tree"; }
   int observation_size() const override { return observation_size_; }
@@ -61,6 +78,7 @@ class PolicyTree final : public StatelessPolicy {
   Node root_;
   int observation_size_;
   int num_actions_;
+  std::shared_ptr<WinLog> wins_;
 };
 
 }  // namespace neuroevo::sbb

@@ -28,6 +28,14 @@ struct Settings {
   bool stop_when_solved;
   lgp::Shape shape;  // registers, max program size (inputs from the task)
   VariationRates rates;
+  // The SBB code family's mechanisms (docs/decisions.md, "the SBB code family"), all off by default.
+  PointRules point_rules;  // point_fresh, point_parent, point_removal
+  bool points_per_level;   // a fresh point population at the start of every level after the first
+  bool unique_bids;        // a new symbiont must bid differently from every other one on the profile states
+  int bid_profile_size;    // profile states (start observations of points drawn for the profile)
+  double bid_epsilon;      // bids closer than this count as equal
+  bool prune;              // remove members that never won a bid (at size ω; from every host at a level's end)
+  bool freeze_champion;    // the level's champion joins the frozen hosts when selection removed it
 };
 
 // SBB's parameters bound to Settings (Table 2); `default_levels` is 1 for sbb, 2 for hsbb.
@@ -45,23 +53,27 @@ class Sbb final : public Algorithm {
   const Policy& champion() const override { return *champion_; }
   std::vector<std::shared_ptr<const Policy>> population() const override;  // the hosts of the current level
   double champion_fitness() const override { return champion_fitness_; }
+  std::vector<Point> training_points() const override { return points_.values(); }
   nlohmann::json save_state() const override;
   void load_state(const nlohmann::json& state, RunContext& ctx) override;
   std::vector<std::pair<std::string, std::string>> artifacts() const override;
   // A finished run can go on with more levels (docs/design.md §5); nothing else may change.
   bool continue_from(const Params& previous) override;
   // `levels`: the levels started so far.
-  nlohmann::json summary_fields() const override { return {{"levels", level_ + 1}}; }
+  // `level_champions_frozen`: for each frozen level, whether its champion is among its meta actions.
+  nlohmann::json summary_fields() const override;
 
   // Read access for tests.
   struct Host {
     std::uint64_t id = 0;
     std::vector<std::uint64_t> members;
     std::shared_ptr<const PolicyTree> policy;
+    std::shared_ptr<WinLog> wins;  // prune: which members have won a bid (null otherwise)
   };
   const std::vector<Host>& hosts() const { return hosts_; }
   const std::map<std::uint64_t, Symbiont>& symbionts() const { return symbionts_; }
   const PointPopulation& points() const { return points_; }
+  const std::vector<std::vector<double>>& profile_states() const { return profile_states_; }  // unique_bids
   const FrozenLevels& frozen() const { return *frozen_; }
   int level() const { return level_; }
   int level_actions() const;
@@ -71,6 +83,16 @@ class Sbb final : public Algorithm {
   void start_level(Rng& rng);
   void freeze_level();
   Host make_host(std::vector<std::uint64_t> members);
+  Host make_host(std::uint64_t id, std::vector<std::uint64_t> members);
+  // unique_bids: the profile states, a program's bids on them, and a mutation loop until they differ from every
+  // symbiont's (at most kUniqueTries mutations).
+  void draw_profile_states(const RunContext& ctx);
+  std::vector<double> profile_of(const lgp::Program& program) const;
+  bool duplicate(const std::vector<double>& profile) const;
+  void make_unique(lgp::Program& program, Rng& rng);
+  // prune: members that never won a bid leave their host (at least two members and two actions stay).
+  void prune_hosts(bool every_host);
+  bool is_champion(const Host& h) const { return champion_ && champion_->root().id == h.id; }
   SymbiontPool pool();
   void collect_garbage();
 
@@ -80,6 +102,8 @@ class Sbb final : public Algorithm {
   std::map<std::uint64_t, Symbiont> symbionts_;
   std::vector<std::uint64_t> symbiont_ids_;  // keys of symbionts_, in order (the pool for `add`)
   std::vector<Host> hosts_;
+  std::map<std::uint64_t, std::vector<double>> profiles_;  // unique_bids: each symbiont's bids on profile_states_
+  std::vector<std::vector<double>> profile_states_;
   std::shared_ptr<const FrozenLevels> frozen_ = std::make_shared<FrozenLevels>();
   std::uint64_t next_host_id_ = 1;
   std::uint64_t next_symbiont_id_ = 1;
@@ -89,6 +113,7 @@ class Sbb final : public Algorithm {
   bool finished_early_ = false;
   std::shared_ptr<const PolicyTree> champion_;
   double champion_fitness_ = 0.0;
+  std::vector<bool> champion_frozen_;  // per frozen level
 };
 
 }  // namespace neuroevo::sbb

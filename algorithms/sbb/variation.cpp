@@ -54,6 +54,7 @@ void modify_members(std::vector<std::uint64_t>& child, const VariationRates& rat
     const std::uint64_t parent_id = child[i];
     lgp::Program program = pool.program_of(parent_id);
     program.mutate(shape, rates.program, rng);
+    if (pool.make_unique) pool.make_unique(program, rng);  // SCM's genTeams: before the action is redrawn
     int action = pool.action_of(parent_id);
     if (num_actions > 1 && rng.bernoulli(rates.p_mn)) {
       const int old = action;

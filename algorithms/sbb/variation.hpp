@@ -31,6 +31,8 @@ struct SymbiontPool {
   // Creates a new symbiont cloned from `parent` with `program` and `action`; returns its id.
   std::function<std::uint64_t(std::uint64_t parent, lgp::Program program, int action)> clone;
   std::function<const lgp::Program&(std::uint64_t)> program_of;
+  // Optional (unique_bids): mutates a freshly mutated program further until its bids differ from every symbiont's.
+  std::function<void(lgp::Program&, Rng&)> make_unique;
 };
 
 // The three operators, in the order vary_host applies them; each changes `members` in place.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -57,6 +58,39 @@ std::vector<std::string> Task::observation_names() const {
   names.reserve(static_cast<std::size_t>(observation_size()));
   for (int i = 0; i < observation_size(); ++i) names.push_back(fmt::format("obs{}", i));
   return names;
+}
+
+double Starts::distance(const Point& a, const Point& b) const {
+  const std::size_t n = std::max(a.values.size(), b.values.size());
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double d = (i < a.values.size() ? a.values[i] : 0.0) - (i < b.values.size() ? b.values[i] : 0.0);
+    sum += d * d;
+  }
+  return std::sqrt(sum);
+}
+
+std::optional<double> test_coverage(const Starts& starts, std::span<const Point> points) {
+  const auto radius = starts.coverage_radius();
+  if (!radius) return std::nullopt;
+  int counted = 0;
+  int covered = 0;
+  for (const Point& t : starts.test_points()) {
+    if (!starts.test_point_counts(t)) continue;
+    ++counted;
+    if (std::any_of(points.begin(), points.end(), [&](const Point& p) { return starts.distance(t, p) <= *radius; }))
+      ++covered;
+  }
+  if (counted == 0) return std::nullopt;
+  return static_cast<double>(covered) / static_cast<double>(counted);
+}
+
+std::size_t distinct_points(std::span<const Point> points) {
+  std::vector<std::vector<double>> values;
+  values.reserve(points.size());
+  for (const Point& p : points) values.push_back(p.values);
+  std::sort(values.begin(), values.end());
+  return static_cast<std::size_t>(std::unique(values.begin(), values.end()) - values.begin());
 }
 
 Point Starts::parse_point(const std::string& text) const {

@@ -237,6 +237,12 @@ class PinballTask final : public Task, public Starts {
     for (const Vec& p : table_.starts) pts.push_back(Point{{p.x, p.y}});
     return pts;
   }
+  // Euclidean in the plane (a start's velocity, when given, is left out).
+  double distance(const Point& a, const Point& b) const override {
+    return std::hypot(a.values.at(0) - b.values.at(0), a.values.at(1) - b.values.at(1));
+  }
+  // Half a cell of the random-start test grid.
+  std::optional<double> coverage_radius() const override { return 0.5 / s_.grid; }
   void check_point(const Point& p) const override {
     if (p.values.size() != 2 && p.values.size() != 4)
       throw UsageError(fmt::format("pinball: a start is x, y (at rest) or x, y, ẋ, ẏ, not {} values", p.values.size()));

@@ -1,6 +1,7 @@
 #include "acrobot/acrobot_task.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <fmt/format.h>
 
@@ -265,6 +266,29 @@ std::vector<Point> AcrobotTask::test_points() const {
 
 bool AcrobotTask::is_trivial(const Point& p) const {
   return angular_distance(p.values.at(0), kUpright) <= s_.region.position_tolerance;
+}
+
+double AcrobotTask::distance(const Point& a, const Point& b) const {
+  const double d1 = angular_distance(a.values.at(0), b.values.at(0));
+  double sum = d1 * d1;
+  for (std::size_t i = 1; i < std::max(a.values.size(), b.values.size()); ++i) {
+    const double d = (i < a.values.size() ? a.values[i] : 0.0) - (i < b.values.size() ? b.values[i] : 0.0);
+    sum += d * d;
+  }
+  return std::sqrt(sum);
+}
+
+std::vector<std::pair<std::string, double>> AcrobotTask::spread(std::span<const Point> points) const {
+  if (points.empty()) return {};
+  double c = 0.0;
+  double s = 0.0;
+  for (const Point& p : points) {
+    c += std::cos(p.values.at(0));
+    s += std::sin(p.values.at(0));
+  }
+  const double n = static_cast<double>(points.size());
+  const double r = std::clamp(std::hypot(c, s) / n, 1e-12, 1.0);
+  return {{"points_theta1_sd", std::sqrt(-2.0 * std::log(r))}};
 }
 
 void AcrobotTask::check_point(const Point& p) const {

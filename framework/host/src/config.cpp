@@ -99,6 +99,9 @@ SettingsSchema<ExperimentSettings> make_experiment_settings() {
       .integer("test_every", &E::test_every, 0, 0, 1000000,
                "Every this many generations, judge the champion on the task's test set and log the count in "
                "generations.csv (champion_test_solved; 0 = never). Never used for selection.")
+      .integer("points_every", &E::points_every, 0, 0, 1000000,
+               "Every this many generations, append the training points to training_points.csv (generation, "
+               "index in the population, values; 0 = never): the picture of the point population over a run.")
       .integer("progress_every", &E::progress_every, 10, 1, 1000000,
                "Without a terminal, print a progress line every this many generations.")
       .integer("batch_width", &E::batch_width, 64, 1, 4096,

@@ -187,8 +187,10 @@ class SingleRun {
     if (plan_.from) {
       // The finished run's log up to its checkpoint, then its state; a checkpoint here at once, so that a run stopped
       // from now on resumes from this folder alone.
-      const auto source_log = *plan_.from / "generations.csv";
-      if (std::filesystem::exists(source_log)) write_file_atomic(dir_ / "generations.csv", read_file(source_log));
+      for (const char* log : {"generations.csv", "training_points.csv"}) {
+        const auto source_log = *plan_.from / log;
+        if (std::filesystem::exists(source_log)) write_file_atomic(dir_ / log, read_file(source_log));
+      }
       bool finished = false;
       generation = restore(*plan_.from, run_identity(*previous_), true, finished);
       spdlog::info("{}: starting from {} at generation {}", dir_.string(), plan_.from->string(), generation);
@@ -209,7 +211,10 @@ class SingleRun {
       if (changed)
         throw UsageError(fmt::format("{}: --set with --resume needs a checkpoint to continue from", dir_.string()));
       algorithm_->initialize(ctx_);
-      if (resuming) std::filesystem::remove(dir_ / "generations.csv");  // killed before its first checkpoint
+      if (resuming) {  // killed before its first checkpoint
+        std::filesystem::remove(dir_ / "generations.csv");
+        std::filesystem::remove(dir_ / "training_points.csv");
+      }
     }
     if (!plan_.from && (!resuming || changed)) write_file_atomic(dir_ / "config.yaml", to_yaml(resolved_));
 
@@ -228,6 +233,7 @@ class SingleRun {
       if (settings_.test_every > 0 && generation % settings_.test_every == 0) champion_test = champion_test_solved();
       const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
       log_generation(generation, report, champion_test, wall_before_ + elapsed);
+      if (settings_.points_every > 0 && generation % settings_.points_every == 0) log_points(generation);
       const auto evaluated = static_cast<double>(evaluator_.counts().evaluations - evaluations_at_start);
       observer_.generation_done(generation, report, elapsed > 0 ? evaluated / elapsed : 0.0);
       const bool stop = stop_.load() || (stop_after && generation >= *stop_after);
@@ -380,14 +386,61 @@ class SingleRun {
     }
     write_file_atomic(file, kept);
     header_written_ = row > 0;
+    // training_points.csv: the rows of generations up to the checkpoint.
+    const auto points_file = dir_ / "training_points.csv";
+    if (!std::filesystem::exists(points_file)) return;
+    std::istringstream points_in(read_file(points_file));
+    std::string points_kept;
+    bool header = true;
+    while (std::getline(points_in, line)) {
+      if (!header && std::stol(line.substr(0, line.find(','))) > generation) break;
+      header = false;
+      points_kept += line + "\n";
+    }
+    write_file_atomic(points_file, points_kept);
+  }
+
+  // Appends the training points after `generation` to training_points.csv (experiment.points_every).
+  void log_points(int generation) {
+    const auto points = algorithm_->training_points();
+    if (points.empty()) return;
+    const auto file = dir_ / "training_points.csv";
+    std::string text;
+    if (!std::filesystem::exists(file) || std::filesystem::file_size(file) == 0) {
+      text = "generation,point";
+      for (std::size_t i = 0; i < points.front().values.size(); ++i) text += fmt::format(",v{}", i);
+      text += '\n';
+    }
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      text += fmt::format("{},{}", generation, k);
+      for (const double v : points[k].values) text += fmt::format(",{}", v);
+      text += '\n';
+    }
+    append_to_file(file, text);
+  }
+
+  // The training points' spread columns: how many distinct points, the share of the test set they cover
+  // (Starts::coverage_radius) and the task's own measures (Starts::spread). None without start points.
+  std::vector<std::pair<std::string, double>> point_spread() const {
+    const Starts* starts = task_->starts();
+    if (starts == nullptr) return {};
+    const auto points = algorithm_->training_points();
+    if (points.empty()) return {};
+    std::vector<std::pair<std::string, double>> columns{
+        {"points_distinct", static_cast<double>(distinct_points(points))}};
+    if (const auto coverage = test_coverage(*starts, points)) columns.emplace_back("points_test_coverage", *coverage);
+    for (auto& column : starts->spread(points)) columns.push_back(std::move(column));
+    return columns;
   }
 
   void log_generation(int generation, const GenerationReport& r, std::optional<int> champion_test, double wall) {
     const auto file = dir_ / "generations.csv";
     std::string text;
+    const auto spread = point_spread();
     if (!header_written_ && (!std::filesystem::exists(file) || std::filesystem::file_size(file) == 0)) {
       text = "generation,evaluations,episodes,simulation_steps,best_fitness,mean_fitness,champion_fitness";
       for (const auto& [name, value] : r.extra) text += ',' + name;
+      for (const auto& [name, value] : spread) text += ',' + name;
       if (settings_.test_every > 0) text += ",champion_test_solved";
       text += ",wall_seconds\n";
     }
@@ -395,6 +448,7 @@ class SingleRun {
     text += fmt::format("{},{},{},{},{},{},{}", generation, c.evaluations, c.episodes, c.simulation_steps,
                         r.best_fitness, r.mean_fitness, algorithm_->champion_fitness());
     for (const auto& [name, value] : r.extra) text += fmt::format(",{}", value);
+    for (const auto& [name, value] : spread) text += fmt::format(",{}", value);
     if (settings_.test_every > 0) text += ',' + (champion_test ? std::to_string(*champion_test) : std::string());
     text += fmt::format(",{:.3f}\n", wall);
     // One write per row: a failed write leaves at most a partial last row, which a resume drops with every row

@@ -50,6 +50,9 @@ class Algorithm {
   // holds for them instead of replaying those episodes (Evaluator::judge; the same outcomes).
   virtual std::vector<std::uint64_t> population_ids() const { return {}; }
   virtual std::optional<std::uint64_t> champion_id() const { return std::nullopt; }
+  // The start points the population is trained on now (its point population), for the spread columns of
+  // generations.csv (Starts::spread). Empty for an algorithm without one.
+  virtual std::vector<Point> training_points() const { return {}; }
   virtual double champion_fitness() const = 0;
   virtual nlohmann::json save_state() const = 0;
   virtual void load_state(const nlohmann::json& state, RunContext& ctx) = 0;

@@ -102,6 +102,7 @@ class Evaluator {
   void simulate(std::span<const EpisodeWork> work) const;
   // Sends the episode work of later requests through `backend` (nullptr: this process's threads). Not owned.
   void set_backend(EpisodeBackend* backend) { backend_ = backend; }
+  bool has_backend() const { return backend_ != nullptr; }
   int batch_width() const { return batch_width_; }
 
   const EvaluationCounts& counts() const { return counts_; }

@@ -122,7 +122,24 @@ class Starts {
   // Throws UsageError unless `p` is a point this distribution could have made (a checkpoint's points are checked
   // before a run uses them). Accepts any point by default.
   virtual void check_point(const Point& /*p*/) const {}
+
+  // The distance between two points, for the point-selection key (PointRules: the nearest-neighbour term of SCM's
+  // point key) and the test-set coverage below. Euclidean over the values by default (a missing value counts as 0).
+  virtual double distance(const Point& a, const Point& b) const;
+  // A test point is "covered" by a set of training points when one of them lies within this distance of it. No
+  // radius (the default) means the task reports no coverage.
+  virtual std::optional<double> coverage_radius() const { return std::nullopt; }
+  // Measures of how a set of training points spreads over the task's starts, as (column name, value) pairs logged
+  // in generations.csv every generation (the runner adds `points_distinct` and, with a coverage radius,
+  // `points_test_coverage` itself). None by default.
+  virtual std::vector<std::pair<std::string, double>> spread(std::span<const Point> /*points*/) const { return {}; }
 };
+
+// The share of the counted test points (test_point_counts) within coverage_radius of one of `points`; nullopt
+// without a radius or counted test points.
+std::optional<double> test_coverage(const Starts& starts, std::span<const Point> points);
+// How many different value vectors `points` holds.
+std::size_t distinct_points(std::span<const Point> points);
 
 // A table a report hands to the runner, written as CSV (a header, then one row per entry; numbers as the shortest
 // text that reads back the same).

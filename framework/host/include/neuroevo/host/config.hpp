@@ -44,6 +44,7 @@ struct ExperimentSettings {
   std::string output;
   int checkpoint_every;
   int test_every;
+  int points_every;
   int progress_every;
   int batch_width;
 };
