@@ -4,7 +4,8 @@
 Usage: study_analyze.py STUDY_DIR      (what `neuroevo study --analyze STUDY_DIR` runs)
 
 Reads STUDY_DIR/study.json (the resolved study), STUDY_DIR/runs.csv (one row per finished run) and, for the figures,
-each run folder's generations.csv, champion_test.csv, population_test.csv and champion.dot. Writes report.md,
+each run folder's generations.csv, training_points.csv, champion_test.csv, population_test.csv and champion.dot.
+Writes report.md,
 statistics.json and figures/*.png + *.svg. Exit code 2 (with a message) for a folder that is not a study.
 """
 
@@ -173,6 +174,95 @@ def learning_curves(study_dir, spec, rows, labels, figures, made):
         ax.legend(fontsize=8)
     fig.suptitle("Median and interquartile range over runs")
     save(fig, figures, "learning_curves", made)
+
+
+SPREAD = [("points_distinct", "distinct training points"),
+          ("points_test_coverage", "share of counted test starts covered"),
+          ("points_theta1_sd", "circular s.d. of θ1 (rad)")]
+
+
+def training_spread(study_dir, rows, labels, figures, made) -> dict:
+    """The training points' spread columns of generations.csv (median and IQR over runs by generation), and their
+    values at each run's last generation per arm."""
+    final = {}
+    curves = {}
+    for arm in labels:
+        per_run = []
+        for r in rows:
+            g = run_dir(study_dir, r) / "generations.csv"
+            if r["arm"] == arm and g.exists():
+                per_run.append(read_csv(g))
+        per_run = [run for run in per_run if run and "points_distinct" in run[0]]
+        if per_run:
+            curves[arm] = per_run
+            final[arm] = {col: st.describe([run[-1][col] for run in per_run if isinstance(run[-1].get(col), float)])
+                          for col, _ in SPREAD if col in per_run[0][0]}
+    if not curves:
+        return {}
+    cols = [(c, n) for c, n in SPREAD if any(c in runs[0][0] for runs in curves.values())]
+    fig, axes = plt.subplots(1, len(cols), figsize=(5 * len(cols), 4), squeeze=False)
+    for ax, (col, name) in zip(axes[0], cols):
+        for arm, runs in curves.items():
+            length = min(len(r) for r in runs)
+            if col not in runs[0][0] or length == 0:
+                continue
+            s = np.array([np.percentile([run[k][col] for run in runs], [25, 50, 75]) for k in range(length)])
+            gens = [runs[0][k]["generation"] for k in range(length)]
+            ax.plot(gens, s[:, 1], label=labels[arm])
+            ax.fill_between(gens, s[:, 0], s[:, 2], alpha=0.2)
+        ax.set_xlabel("generation")
+        ax.set_ylabel(name)
+        ax.legend(fontsize=7)
+    fig.suptitle("Training points: median and interquartile range over runs")
+    save(fig, figures, "training_spread", made)
+    return final
+
+
+def training_points_map(study_dir, rows, labels, figures, made):
+    """The paper's 'trained from uniform starts' made visible: for each arm, the share of training points in each
+    bin of the first start value (θ1 for the Acrobot) by generation, pooled over the runs (training_points.csv,
+    written with experiment.points_every)."""
+    data = {}
+    for arm in labels:
+        frames = []
+        for r in rows:
+            f = run_dir(study_dir, r) / "training_points.csv"
+            if r["arm"] == arm and f.exists():
+                frames.append(read_csv(f))
+        frames = [fr for fr in frames if fr and "v0" in fr[0]]
+        if frames:
+            data[arm] = frames
+    if not data:
+        return
+    lo = min(min(p["v0"] for p in fr) for frames in data.values() for fr in frames)
+    hi = max(max(p["v0"] for p in fr) for frames in data.values() for fr in frames)
+    if hi <= lo:
+        hi = lo + 1.0
+    bins = np.linspace(lo, hi, 49)
+    n = len(data)
+    cols = min(n, 4)
+    rows_n = (n + cols - 1) // cols
+    fig, axes = plt.subplots(rows_n, cols, figsize=(4.2 * cols, 3.2 * rows_n), squeeze=False)
+    for ax in axes.flat[n:]:
+        ax.set_visible(False)
+    image = None
+    for ax, (arm, frames) in zip(axes.flat, data.items()):
+        gens = sorted({p["generation"] for fr in frames for p in fr})
+        grid = np.zeros((len(bins) - 1, len(gens)))
+        index = {g: i for i, g in enumerate(gens)}
+        for fr in frames:
+            for p in fr:
+                k = min(np.searchsorted(bins, p["v0"], side="right") - 1, len(bins) - 2)
+                grid[k, index[p["generation"]]] += 1
+        grid /= np.maximum(grid.sum(axis=0, keepdims=True), 1)
+        image = ax.imshow(grid, aspect="auto", origin="lower", cmap="magma", vmin=0, vmax=0.1,
+                          extent=[gens[0], gens[-1], lo, hi])
+        ax.set_title(f"{labels[arm]} ({len(frames)} runs)", fontsize=9)
+        ax.set_xlabel("generation")
+        ax.set_ylabel("training point v0 (θ1)")
+    if image is not None:
+        fig.colorbar(image, ax=axes, shrink=0.8, label="share of the training points")
+    save(fig, figures, "training_points", made)
 
 
 def per_start_tables(study_dir, rows, arms) -> dict:
@@ -413,6 +503,8 @@ def analyze(study_dir: Path) -> dict:
             axes[0][-1].set_title("per test start: population share (Fig. 6)")
         save(fig, figures, "generalization", made)
     learning_curves(study_dir, spec, rows, labels, figures, made)
+    result["training_spread"] = training_spread(study_dir, rows, labels, figures, made)
+    training_points_map(study_dir, rows, labels, figures, made)
     test_start_rates(tables, labels, figures, made)
     # The best run of each arm: the best value of the first measure (ties, and runs without one: the higher champion
     # fitness); its champion drawn (the paper's Fig. 3 for SBB's policy trees).
@@ -515,6 +607,16 @@ def write_report(study_dir, spec, result, labels, measures):
             L.append(f"{labels.get(arm, arm)}: the paper's generalization figure ({fmt(close['paper'])} %) is closest "
                      f"to the {dict(GENERALIZATION)[close['measure']]} reading ({fmt(close['ours'])} %); inside the "
                      f"95 % interval of: {', '.join(inside) if inside else 'none'}.")
+    if result.get("training_spread"):
+        spread = result["training_spread"]
+        cols = [(c, n) for c, n in SPREAD if any(c in v for v in spread.values())]
+        L += ["", "## The training points at the end", "",
+              "Each run's last row of generations.csv: median (interquartile range) over the runs.", "",
+              "| arm | " + " | ".join(n for _, n in cols) + " |", "|---|" + "---:|" * len(cols)]
+        for arm, v in spread.items():
+            cells = [f"{fmt(v[c]['median'])} ({fmt(v[c]['q1'])} – {fmt(v[c]['q3'])})" if c in v and v[c]["n"] else "–"
+                     for c, _ in cols]
+            L.append(f"| {labels[arm]} | " + " | ".join(cells) + " |")
     if result.get("best_runs"):
         first = measures[0]
         L += ["", "Best run of each arm (by " + first + "; its champion is drawn below): " + "; ".join(

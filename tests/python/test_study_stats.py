@@ -186,3 +186,35 @@ class TestStartMaps(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class TrainingPoints(unittest.TestCase):
+    """study_analyze's training-point figures: the final spread per arm from generations.csv, and the θ1 map from
+    training_points.csv, on two hand-made runs."""
+
+    def test_final_spread_and_the_map(self):
+        import tempfile
+        import study_analyze as sa
+        with tempfile.TemporaryDirectory() as tmp:
+            study = Path(tmp)
+            rows = []
+            for run, (distinct, cover) in enumerate(((23, 0.2), (60, 0.8))):
+                d = study / "a" / f"run-{run:03d}"
+                d.mkdir(parents=True)
+                (d / "generations.csv").write_text(
+                    "generation,best_fitness,points_distinct,points_test_coverage,wall_seconds\n"
+                    f"1,0.1,120,1.0,0.1\n2,0.2,{distinct},{cover},0.2\n")
+                (d / "training_points.csv").write_text(
+                    "generation,point,v0\n" + "".join(f"1,{k},{k * 0.5}\n" for k in range(4)) +
+                    "".join(f"2,{k},1.0\n" for k in range(4)))
+                rows.append({"arm": "a", "run": float(run)})
+            figures = study / "figures"
+            figures.mkdir()
+            made = []
+            final = sa.training_spread(study, rows, {"a": "A"}, figures, made)
+            self.assertEqual(final["a"]["points_distinct"]["median"], 41.5)
+            self.assertAlmostEqual(final["a"]["points_test_coverage"]["mean"], 0.5)
+            self.assertNotIn("points_theta1_sd", final["a"])
+            sa.training_points_map(study, rows, {"a": "A"}, figures, made)
+            self.assertEqual(made, ["training_spread", "training_points"])
+            self.assertTrue((figures / "training_points.png").exists())
