@@ -8,7 +8,9 @@
 
 #include <fmt/format.h>
 
+#include "neuroevo/host/study.hpp"
 #include "support/cli.hpp"
+#include "support/registry.hpp"
 
 using neuroevo::test::read_json_file;
 using neuroevo::test::run_cli;
@@ -343,4 +345,21 @@ TEST(Study, BadStudyFilesAreUsageErrorsThatWriteNothing) {
   const auto none = run_cli({"study", "--analyze", (s.dir / "nowhere").string()});
   EXPECT_EQ(none.exit_code, 2);
   EXPECT_NE(none.err.find("nowhere: not a study folder"), std::string::npos) << none.err;
+}
+
+TEST(Study, EveryShippedStudyFilePlans) {
+  // Each study under configs/ loads and plans (every arm's experiment resolved and built, every `from` checked to
+  // be continued by its arm) without running anything.
+  int studies = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(neuroevo::test::source_path("configs"))) {
+    const auto name = e.path().filename().string();
+    if (!e.is_regular_file() || !name.starts_with("study_") || e.path().extension() != ".yaml") continue;
+    TempDir dir;
+    SCOPED_TRACE(e.path().string());
+    const auto plan = neuroevo::plan_study(neuroevo::load_study(e.path()), dir / "out", 2, neuroevo::test::registry());
+    EXPECT_EQ(plan.runs.size(), 2 * plan.spec.arms.size());
+    EXPECT_FALSE(std::filesystem::exists(dir / "out")) << "planning writes nothing";
+    ++studies;
+  }
+  EXPECT_GE(studies, 10);
 }
