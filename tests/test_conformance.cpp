@@ -31,6 +31,19 @@ Playthrough play(const Task& task, std::span<const Point> points, std::size_t fi
   const auto [lo, hi] = task.fitness_range();
   auto batch = task.start(points);
   EXPECT_EQ(batch->lanes(), static_cast<int>(points.size()));
+  // Every observation, the first included, lies within the task's declared bounds (Gymnasium's Box contains).
+  const ObservationBounds bounds = task.observation_bounds();
+  const auto within = [&](const char* when) {
+    const auto& o = batch->observations();
+    for (int lane = 0; lane < batch->lanes(); ++lane)
+      for (int j = 0; j < o.cols(); ++j) {
+        const auto d = static_cast<std::size_t>(j);
+        EXPECT_TRUE(o(lane, j) >= bounds.low[d] && o(lane, j) <= bounds.high[d])
+            << when << ": lane " << lane << " observation " << j << " = " << o(lane, j) << " outside [" << bounds.low[d]
+            << ", " << bounds.high[d] << "]";
+      }
+  };
+  within("at the start");
   ActionBatch actions(space, batch->lanes());
   while (batch->any_active()) {
     const auto& obs = batch->observations();
@@ -53,6 +66,7 @@ Playthrough play(const Task& task, std::span<const Point> points, std::size_t fi
     }
     batch->step(actions);
     ++p.decisions;
+    within("after a decision");
     for (int lane = 0; lane < batch->lanes(); ++lane) {
       if (was_active[static_cast<std::size_t>(lane)] == 0) {
         // finished lanes never change
@@ -97,6 +111,10 @@ void check_task(const Task& task) {
       EXPECT_LE(space.low[static_cast<std::size_t>(k)], space.high[static_cast<std::size_t>(k)]);
   }
   EXPECT_EQ(task.observation_names().size(), static_cast<std::size_t>(task.observation_size()));
+  const ObservationBounds bounds = task.observation_bounds();
+  ASSERT_EQ(bounds.low.size(), static_cast<std::size_t>(task.observation_size()));
+  ASSERT_EQ(bounds.high.size(), static_cast<std::size_t>(task.observation_size()));
+  for (std::size_t j = 0; j < bounds.low.size(); ++j) EXPECT_LE(bounds.low[j], bounds.high[j]);
   ASSERT_GT(task.max_steps(), 0);
 
   std::vector<Point> points;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -58,6 +59,12 @@ std::vector<std::string> Task::observation_names() const {
   names.reserve(static_cast<std::size_t>(observation_size()));
   for (int i = 0; i < observation_size(); ++i) names.push_back(fmt::format("obs{}", i));
   return names;
+}
+
+ObservationBounds Task::observation_bounds() const {
+  const auto n = static_cast<std::size_t>(observation_size());
+  return {std::vector<double>(n, -std::numeric_limits<double>::infinity()),
+          std::vector<double>(n, std::numeric_limits<double>::infinity())};
 }
 
 double Starts::distance(const Point& a, const Point& b) const {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "neuroevo/episode.hpp"
 #include "neuroevo/errors.hpp"
 #include "neuroevo/plugin.hpp"
 
@@ -17,67 +18,38 @@ struct LineSettings {
   int max_steps;
 };
 
-class LineBatch final : public EpisodeBatch {
- public:
-  LineBatch(const LineSettings& s, std::span<const Point> points)
-      : s_(s),
-        obs_(static_cast<Eigen::Index>(points.size()), 1),
-        active_(points.size(), 1),
-        steps_(points.size(), 0),
-        best_(points.size(), 0.0),
-        last_(points.size(), 0.0),
-        solved_(points.size(), 0) {
-    for (std::size_t i = 0; i < points.size(); ++i) obs_(static_cast<Eigen::Index>(i), 0) = points[i].values.at(0);
-  }
-  int lanes() const override { return static_cast<int>(active_.size()); }
-  const Observations& observations() const override { return obs_; }
-  std::span<const std::uint8_t> active() const override { return active_; }
-  void step(const ActionBatch& actions) override {
-    for (std::size_t i = 0; i < active_.size(); ++i) {
-      if (active_[i] == 0) continue;
-      const auto row = static_cast<Eigen::Index>(i);
-      obs_(row, 0) += (actions.index[i] - 1) * s_.step;
-      ++steps_[i];
-      last_[i] = 1.0 - std::min(std::abs(obs_(row, 0)), 10.0) / 10.0;
-      best_[i] = std::max(best_[i], last_[i]);
-      if (std::abs(obs_(row, 0)) <= s_.tolerance) {
-        solved_[i] = 1;
-        active_[i] = 0;
-      } else if (steps_[i] >= s_.max_steps) {
-        active_[i] = 0;
-      }
-    }
-  }
-  double last_reward(int lane) const override { return last_[static_cast<std::size_t>(lane)]; }
-  Outcome outcome(int lane) const override {
-    const auto i = static_cast<std::size_t>(lane);
-    return {best_[i], solved_[i] != 0, steps_[i]};
-  }
-  std::vector<std::string> info_names() const override { return {"x", "reward"}; }
-  void info(int lane, std::span<double> out) const override {
-    out[0] = obs_(lane, 0);
-    out[1] = last_[static_cast<std::size_t>(lane)];
-  }
+// One episode (neuroevo/episode.hpp): the framework runs many of them in a batch, counts the decisions and ends an
+// episode after max_steps.
+struct LineEpisode {
+  LineSettings s;
+  double x = 0.0, best = 0.0, last = 0.0;
+  bool solved = false;
 
- private:
-  LineSettings s_;
-  Observations obs_;
-  std::vector<std::uint8_t> active_;
-  std::vector<int> steps_;
-  std::vector<double> best_, last_;
-  std::vector<std::uint8_t> solved_;
+  void reset(const Point& start, Rng& /*rng*/) { x = start.values.at(0); }
+  StepResult step(const Action& a) {
+    x += (a.index - 1) * s.step;
+    last = 1.0 - std::min(std::abs(x), 10.0) / 10.0;
+    best = std::max(best, last);
+    solved = std::abs(x) <= s.tolerance;
+    return {last, solved, false};
+  }
+  void observe(std::span<double> out) const { out[0] = x; }
+  EpisodeResult outcome() const { return {best, solved}; }
+  std::vector<std::string> info_names() const { return {"x", "reward"}; }
+  void info(std::span<double> out) const {
+    out[0] = x;
+    out[1] = last;
+  }
 };
 
-// The required part (observations, action space, episodes) and the start-distribution capability.
-class LineTask final : public Task, public Starts {
+// The required part (observations, action space, the episode) and the start-distribution capability.
+class LineTask final : public EpisodicTask<LineEpisode>, public Starts {
  public:
   explicit LineTask(LineSettings s) : s_(s) {}
   int observation_size() const override { return 1; }
   ActionSpace action_space() const override { return ActionSpace::discrete({-1.0, 0.0, 1.0}); }
   int max_steps() const override { return s_.max_steps; }
-  std::unique_ptr<EpisodeBatch> start(std::span<const Point> points) const override {
-    return std::make_unique<LineBatch>(s_, points);
-  }
+  LineEpisode episode() const override { return {s_}; }
 
   const Starts* starts() const override { return this; }
   Point initial_point(Rng& rng) const override { return {{rng.uniform(-5.0, 5.0)}}; }

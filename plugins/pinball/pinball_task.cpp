@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -236,6 +237,12 @@ class PinballTask final : public Task, public Starts {
     std::vector<Point> pts;
     for (const Vec& p : table_.starts) pts.push_back(Point{{p.x, p.y}});
     return pts;
+  }
+  // The position in the unit square. The velocity columns, (v + 1) / 2, are unbounded: a bounce or a thrust can take
+  // a component past ±1 (nothing clamps it).
+  ObservationBounds observation_bounds() const override {
+    const double inf = std::numeric_limits<double>::infinity();
+    return {{0.0, 0.0, -inf, -inf}, {1.0, 1.0, inf, inf}};
   }
   // Euclidean in the plane (a start's velocity, when given, is left out).
   double distance(const Point& a, const Point& b) const override {

@@ -495,6 +495,12 @@ class PyTask final : public Task, public Starts {
   PyTask(std::string kind, const PySettings& s) : s_(s), factory_(std::make_unique<EnvFactory>(std::move(kind), s)) {}
 
   int observation_size() const override { return factory_->shape().observation.size(); }
+  // The environment's observation space: a Box's low and high, a Discrete's first and last value.
+  ObservationBounds observation_bounds() const override {
+    const Space& o = factory_->shape().observation;
+    if (o.discrete) return {{static_cast<double>(o.start)}, {static_cast<double>(o.start + o.n - 1)}};
+    return {o.low, o.high};
+  }
   ActionSpace action_space() const override {
     const Space& a = factory_->shape().action;
     if (!a.discrete) return ActionSpace::box(a.low, a.high);

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 
 #include <fmt/format.h>
 
@@ -239,6 +241,12 @@ Settings defaults() {
 
 std::vector<std::string> AcrobotTask::observation_names() const {
   return {"theta1", "theta2", "dtheta1", "dtheta2"};
+}
+
+ObservationBounds AcrobotTask::observation_bounds() const {
+  const double v1 = s_.physics.clip_velocity ? 4 * std::numbers::pi : std::numeric_limits<double>::infinity();
+  const double v2 = s_.physics.clip_velocity ? 9 * std::numbers::pi : std::numeric_limits<double>::infinity();
+  return {{0.0, -std::numbers::pi, -v1, -v2}, {kTwoPi, std::numbers::pi, v1, v2}};
 }
 
 std::unique_ptr<EpisodeBatch> AcrobotTask::start(std::span<const Point> points) const {

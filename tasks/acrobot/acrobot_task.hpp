@@ -43,6 +43,8 @@ class AcrobotTask final : public Task, public Starts {
 
   int observation_size() const override { return 4; }
   std::vector<std::string> observation_names() const override;
+  // θ1 ∈ [0, 2π], θ2 ∈ [−π, π] (wrapped after every decision); the velocities are unbounded unless clipped.
+  ObservationBounds observation_bounds() const override;
   ActionSpace action_space() const override { return ActionSpace::discrete({-1.0, 0.0, 1.0}); }  // torque τ
   int max_steps() const override { return s_.max_steps; }
 

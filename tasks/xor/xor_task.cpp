@@ -12,6 +12,7 @@
 #include <array>
 #include <cmath>
 
+#include "neuroevo/episode.hpp"
 #include "neuroevo/registry.hpp"
 
 namespace neuroevo::xor_task {
@@ -20,83 +21,53 @@ namespace {
 constexpr std::array<std::array<double, 2>, 4> kPatterns{{{0, 0}, {0, 1}, {1, 0}, {1, 1}}};
 constexpr std::array<double, 4> kTargets{0, 1, 1, 0};
 
-class XorBatch final : public EpisodeBatch {
- public:
-  XorBatch(int hold, bool flush, std::size_t lanes)
-      : hold_(hold),
-        flush_(flush),
-        obs_(static_cast<Eigen::Index>(lanes), 2),
-        active_(lanes, 1),
-        steps_(lanes, 0),
-        error_(lanes, 0.0),
-        correct_(lanes, 0),
-        last_(lanes, 0.0),
-        fresh_(lanes, 0) {
-    for (std::size_t i = 0; i < lanes; ++i) show(i);
-  }
+// One episode (neuroevo/episode.hpp): the four patterns, each held for `hold` decisions.
+struct XorEpisode {
+  int hold = 10;
+  bool flush = true;
+  int t = 0;  // decisions so far
+  double error = 0.0;
+  int correct = 0;
+  bool fresh = false;
 
-  int lanes() const override { return static_cast<int>(active_.size()); }
-  const Observations& observations() const override { return obs_; }
-  std::span<const std::uint8_t> active() const override { return active_; }
-  std::span<const std::uint8_t> new_trial() const override { return fresh_; }
-  void step(const ActionBatch& actions) override {
-    const Observations& outputs = actions.values;
-    for (std::size_t i = 0; i < active_.size(); ++i) {
-      fresh_[i] = 0;
-      if (active_[i] == 0) continue;
-      const int t = steps_[i]++;
-      last_[i] = 0.0;
-      if ((t + 1) % hold_ == 0) {  // the last decision of a pattern: its output counts
-        const auto k = static_cast<std::size_t>(t / hold_);
-        const double out = outputs(static_cast<Eigen::Index>(i), 0);
-        const double err = std::abs(kTargets[k] - out);
-        error_[i] += err;
-        correct_[i] += (out >= 0.5) == (kTargets[k] == 1.0) ? 1 : 0;
-        last_[i] = 1.0 - err;
-        fresh_[i] = flush_ ? 1 : 0;  // the next pattern starts afresh
-      }
-      if (steps_[i] == 4 * hold_)
-        active_[i] = 0;
-      else
-        show(i);
+  void reset(const Point& /*start*/, Rng& /*rng*/) {}
+  StepResult step(const Action& a) {
+    const int decision = t++;
+    double reward = 0.0;
+    fresh = false;
+    if ((decision + 1) % hold == 0) {  // the last decision of a pattern: its output counts
+      const auto k = static_cast<std::size_t>(decision / hold);
+      const double out = a.values[0];
+      const double err = std::abs(kTargets[k] - out);
+      error += err;
+      correct += (out >= 0.5) == (kTargets[k] == 1.0) ? 1 : 0;
+      reward = 1.0 - err;
+      fresh = flush;  // the next pattern starts afresh
     }
+    return {reward, t == 4 * hold, false};
   }
-
-  double last_reward(int lane) const override { return last_[static_cast<std::size_t>(lane)]; }
-  Outcome outcome(int lane) const override {
-    const auto i = static_cast<std::size_t>(lane);
-    const double f = active_[i] == 0 ? (4.0 - error_[i]) * (4.0 - error_[i]) : 0.0;
-    return {f, active_[i] == 0 && correct_[i] == 4, steps_[i]};
+  bool new_trial() const { return fresh; }
+  void observe(std::span<double> out) const {
+    const auto& p = kPatterns[static_cast<std::size_t>(std::min(t / hold, 3))];
+    out[0] = p[0];
+    out[1] = p[1];
   }
-
- private:
-  void show(std::size_t i) {
-    const auto& p = kPatterns[static_cast<std::size_t>(std::min(steps_[i] / hold_, 3))];
-    obs_(static_cast<Eigen::Index>(i), 0) = p[0];
-    obs_(static_cast<Eigen::Index>(i), 1) = p[1];
+  EpisodeResult outcome() const {
+    const bool done = t == 4 * hold;
+    return {done ? (4.0 - error) * (4.0 - error) : 0.0, done && correct == 4};
   }
-  int hold_;
-  bool flush_;
-  Observations obs_;
-  std::vector<std::uint8_t> active_;
-  std::vector<int> steps_;
-  std::vector<double> error_;
-  std::vector<int> correct_;
-  std::vector<double> last_;
-  std::vector<std::uint8_t> fresh_;
 };
 
-class XorTask final : public Task {
+class XorTask final : public EpisodicTask<XorEpisode> {
  public:
   XorTask(int hold, bool flush) : hold_(hold), flush_(flush) {}
   int observation_size() const override { return 2; }
   std::vector<std::string> observation_names() const override { return {"x1", "x2"}; }
+  ObservationBounds observation_bounds() const override { return {{0.0, 0.0}, {1.0, 1.0}}; }
   ActionSpace action_space() const override { return ActionSpace::box({0.0}, {1.0}); }
   int max_steps() const override { return 4 * hold_; }
   std::pair<double, double> fitness_range() const override { return {0.0, 16.0}; }
-  std::unique_ptr<EpisodeBatch> start(std::span<const Point> points) const override {
-    return std::make_unique<XorBatch>(hold_, flush_, points.size());
-  }
+  XorEpisode episode() const override { return {hold_, flush_}; }
   // Solved: all four patterns right in the one episode there is.
   std::optional<Point> success_point() const override { return Point{}; }
 

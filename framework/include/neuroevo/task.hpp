@@ -154,12 +154,20 @@ struct TaskReport {
   std::string headline;                               // printed at the end of a run (may be several lines)
 };
 
+// The bounds of the observations, as Gymnasium's Box declares them: every observation of an episode from the task's
+// own starts lies in [low[j], high[j]] (±infinity: unbounded). The conformance test checks them.
+struct ObservationBounds {
+  std::vector<double> low, high;
+};
+
 class Task {
  public:
   virtual ~Task() = default;
 
   virtual int observation_size() const = 0;
   virtual std::vector<std::string> observation_names() const;
+  // Unbounded in every dimension by default.
+  virtual ObservationBounds observation_bounds() const;
   virtual ActionSpace action_space() const = 0;
   // Every episode ends after at most this many decisions.
   virtual int max_steps() const = 0;
