@@ -161,6 +161,19 @@ int evaluate_command(const Registry& registry, const std::filesystem::path& cham
   }
   nlohmann::json result = {
       {"policy", champion_file.string()}, {"task", task_name}, {"solved", solved}, {"test_points", tests}};
+  if (const Starts* starts = task->starts(); starts != nullptr && !points.empty()) {
+    // The test set read as a run's summary reads it (test_count, test_solved, test_counted, test_champion_solved).
+    int counted = 0, counted_solved = 0;
+    for (std::size_t k = 0; k < points.size(); ++k)
+      if (starts->test_point_counts(points[k])) {
+        ++counted;
+        counted_solved += outcomes[k].solved ? 1 : 0;
+      }
+    result["test_count"] = points.size();
+    result["test_solved"] = solved;
+    result["test_counted"] = counted;
+    result["test_champion_solved"] = counted_solved;
+  }
   const TaskReport report = task->report(*policy);
   for (const auto& [k, v] : report.metrics.items()) result[k] = v;
   out << result.dump(2) << '\n';

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Pictures of one run folder: fitness.png (per-generation log) and, by task, the champion's episode:
-Acrobot: trajectory.png (the swing-up) and test_set.png (which test starts the champion solves);
+every task with a test set: test_set.png (which test starts the champion solves);
+Acrobot: trajectory.png (the swing-up);
 truck_reversal: truck_path.png (the trailer's path, cab and trailer drawn every few decisions, the dock);
 pinball: pinball_path.png (the table's obstacles, the target and the ball's path).
 Usage: scripts/plot_run.py RUN_DIR"""
@@ -133,12 +134,20 @@ def plot_trajectory(run, out):
 
 
 def plot_test_set(run, out):
+    """The champion on each test start (the runner's champion_test.csv): steps to success against the start's first
+    coordinate; starts that do not count in the generalization score (the Acrobot's trivial ones) in grey."""
     rows = read_csv(run / "champion_test.csv")
+    if not rows:
+        return
+    x = next(c for c in rows[0] if c not in ("counts", "solved", "steps", "fitness", "trivial"))
+    counts = [r.get("counts", 1.0 - r.get("trivial", 0.0)) == 1.0 for r in rows]
     fig, ax = plt.subplots(figsize=(7, 3))
-    ax.scatter([r["theta1"] for r in rows], [r["steps"] if r["solved"] else 0 for r in rows],
-               c=["tab:green" if r["solved"] else "tab:red" for r in rows], s=10)
-    ax.set_xlabel("start θ1 (rad)")
-    ax.set_ylabel("steps to capture (0 = not solved)")
+    ax.scatter([r[x] for r in rows], [r["steps"] if r["solved"] else 0 for r in rows], s=10,
+               c=["tab:green" if r["solved"] and c else "tab:red" if c else "grey" for r, c in zip(rows, counts)])
+    ax.set_xlabel("test start: " + ("θ1 (rad)" if x == "theta1" else x))
+    ax.set_ylabel("decisions to success (0 = not solved)")
+    ax.set_title(f"champion: {sum(1 for r, c in zip(rows, counts) if r['solved'] and c)} of {sum(counts)} counted "
+                 "test starts solved (grey: not counted)", fontsize=9)
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)
@@ -157,8 +166,8 @@ def main():
     elif name == "pinball":
         jobs.append(("pinball_path.png", lambda r, o: plot_pinball(r, o, task), "champion_trajectory.csv"))
     elif name.startswith("acrobot"):
-        jobs += [("trajectory.png", plot_trajectory, "champion_trajectory.csv"),
-                 ("test_set.png", plot_test_set, "champion_test.csv")]
+        jobs.append(("trajectory.png", plot_trajectory, "champion_trajectory.csv"))
+    jobs.append(("test_set.png", plot_test_set, "champion_test.csv"))  # every task with a test set
     for file, fn, needs in jobs:
         if (run / needs).exists():
             fn(run, run / file)

@@ -176,6 +176,9 @@ def learning_curves(study_dir, spec, rows, labels, figures, made):
     save(fig, figures, "learning_curves", made)
 
 
+# Columns of champion_test.csv that are not a start's coordinates.
+OUTCOME_COLUMNS = {"counts", "solved", "steps", "fitness", "trivial", "docked", "goal"}
+
 SPREAD = [("points_distinct", "distinct training points"),
           ("points_test_coverage", "share of counted test starts covered"),
           ("points_theta1_sd", "circular s.d. of θ1 (rad)")]
@@ -279,12 +282,16 @@ def per_start_tables(study_dir, rows, arms) -> dict:
             d = run_dir(study_dir, r)
             if (d / "champion_test.csv").exists():
                 table = read_csv(d / "champion_test.csv")
-                out["x_name"] = list(table[0])[0]
+                # The runner's table: the start's values (named by the task), counts, solved, steps, fitness.
+                # Folders written before it hold the task's own (the Acrobot's `trivial`, the truck's `docked`).
+                coords = [c for c in table[0] if c not in OUTCOME_COLUMNS]
+                out["x_name"] = coords[0]
                 out["xs"][arm] = [t[out["x_name"]] for t in table]
-                if len(table[0]) > 1:  # the second coordinate, for a map of starts that share their first one
-                    out["y_name"] = list(table[0])[1]
+                if len(coords) > 1:  # the second coordinate, for a map of starts that share their first one
+                    out["y_name"] = coords[1]
                     out["ys"][arm] = [t[out["y_name"]] for t in table]
-                out["counted"][arm] = [t.get("trivial") != 1.0 for t in table]
+                out["counted"][arm] = [t["counts"] == 1.0 if "counts" in t else t.get("trivial") != 1.0
+                                       for t in table]
                 if "solved" in table[0]:  # a task's own table may name its success otherwise (docked, goal)
                     solved.append([t["solved"] for t in table])
             if (d / "population_test.csv").exists() and r.get("test_population_size"):

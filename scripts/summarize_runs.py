@@ -19,7 +19,7 @@ def main():
     print("|---:|---:|---:|---:|---:|---:|---:|")
     for s in sorted(runs, key=lambda r: r["seed"]):
         steps = s.get("swing_up_steps")
-        print(f"| {s['seed']} | {steps if steps is not None else '—'} | {s.get('test_solved_non_trivial', '—')} | "
+        print(f"| {s['seed']} | {steps if steps is not None else '—'} | {s.get('test_champion_solved', s.get('test_solved_non_trivial', '—'))} | "
               f"{s['evaluations']:,} | {s['episodes']:,} | {s['wall_seconds']:.1f} | "
               f"{s['episodes'] / s['wall_seconds']:,.0f} |")
     solved = [s["swing_up_steps"] for s in runs if s.get("swing_up_steps") is not None]
@@ -27,7 +27,8 @@ def main():
     print(f"runs: {len(runs)}; reaching the capture region from the hanging start: {len(solved)}")
     if solved:
         print(f"steps: best {min(solved)}, mean {statistics.mean(solved):.1f}, median {statistics.median(solved)}")
-    nt = [s["test_solved_non_trivial"] for s in runs if "test_solved_non_trivial" in s]
+    nt = [s.get("test_champion_solved", s.get("test_solved_non_trivial")) for s in runs
+          if "test_champion_solved" in s or "test_solved_non_trivial" in s]
     if nt:
         print(f"non-trivial test starts solved: mean {statistics.mean(nt):.1f} of 181 "
               f"({100 * statistics.mean(nt) / 181:.2f} %)")

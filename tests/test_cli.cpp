@@ -86,7 +86,8 @@ TEST(Cli, EvaluateRunsASavedPolicyOnTheTestSet) {
   EXPECT_EQ(j.at("test_points")[150].at("solved"), false);  // hanging
   EXPECT_EQ(j.at("test_points")[150].at("steps"), 200);
   EXPECT_EQ(j.at("swing_up_steps"), nullptr);
-  EXPECT_EQ(j.at("test_solved_non_trivial"), 0);
+  EXPECT_EQ(j.at("test_champion_solved"), 0);  // none of the 181 that count (only trivial starts are solved)
+  EXPECT_EQ(j.at("test_counted"), 181);
   EXPECT_EQ(j.at("solved"), j.at("test_solved"));
   EXPECT_GE(j.at("solved").get<int>(), 1);
   EXPECT_LE(j.at("solved").get<int>(), 19);

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <set>
 #include <sstream>
 
 #include "support/cli.hpp"
@@ -51,19 +52,39 @@ std::vector<std::string> rows_without_wall(const std::filesystem::path& file) {
 }
 
 // Summary fields added after the stored outputs were written: the generalization figures (the test set read three
-// ways) and whether each frozen level holds its champion.
+// ways), whether each frozen level holds its champion, and the test-set counts the runner now writes for every task.
 const std::vector<std::string> kAddedFields{"test_counted",
                                             "test_champion_solved",
                                             "test_population_size",
                                             "test_population_mean_solved",
                                             "test_population_union_solved",
-                                            "level_champions_frozen"};
+                                            "level_champions_frozen",
+                                            "test_count",
+                                            "test_solved"};
+// Fields the stored outputs hold under an older name: the Acrobot's non-trivial starts are the test points that
+// count, read by the runner for every task.
+const std::vector<std::pair<std::string, std::string>> kRenamedFields{
+    {"test_non_trivial", "test_counted"}, {"test_solved_non_trivial", "test_champion_solved"}};
 
-// summary.json as the stored outputs hold it: without the fields added since.
-nlohmann::json stored_fields_of_summary(const std::filesystem::path& dir) {
-  auto j = comparable_summary(dir);
-  for (const auto& f : kAddedFields) j.erase(f);
-  return j;
+// Every stored summary field has its value in `out` (under its new name), and `out` adds only kAddedFields.
+void expect_stored_summary(const std::filesystem::path& out, const std::filesystem::path& golden) {
+  const auto now = comparable_summary(out);
+  const auto stored = comparable_summary(golden);
+  std::set<std::string> seen;
+  for (const auto& [key, value] : stored.items()) {
+    std::string name = key;
+    for (const auto& [old_name, new_name] : kRenamedFields)
+      if (key == old_name) name = new_name;
+    seen.insert(name);
+    ASSERT_TRUE(now.contains(name)) << "summary.json lacks " << name;
+    EXPECT_EQ(now.at(name), value) << "summary.json field " << name;
+  }
+  for (const auto& [key, value] : now.items()) {
+    if (!seen.contains(key)) {
+      EXPECT_NE(std::find(kAddedFields.begin(), kAddedFields.end(), key), kAddedFields.end())
+          << "summary.json has a new field " << key;
+    }
+  }
 }
 
 class Golden : public ::testing::TestWithParam<std::string> {};
@@ -92,7 +113,7 @@ TEST_P(Golden, OutputsAreTheStoredOnes) {
   const auto r = run_cli(args);
   ASSERT_EQ(r.exit_code, 0) << r.err;
 #endif
-  EXPECT_EQ(stored_fields_of_summary(out), comparable_summary(golden));
+  expect_stored_summary(out, golden);
   EXPECT_TRUE(read_json_file(out / "champion.json") == read_json_file(golden / "champion.json"))
       << "champion.json differs from " << golden;
   const auto now = rows_without_wall(out / "generations.csv");

@@ -87,7 +87,7 @@ TEST(Runner, WritesEveryOutputFile) {
   EXPECT_LE(s.at("simulation_steps").get<int>(), s.at("episodes").get<int>() * 120);
   EXPECT_GT(s.at("simulation_steps").get<int>(), 0);
   for (const char* k : {"wall_seconds", "champion_fitness", "solved", "evaluations_to_solve", "swing_up_steps",
-                        "test_solved", "test_solved_non_trivial"})
+                        "test_solved", "test_count", "test_counted", "test_champion_solved"})
     EXPECT_TRUE(s.contains(k)) << k;
   EXPECT_EQ(rows(out / "generations.csv"), 12);
   EXPECT_EQ(rows(out / "champion_test.csv"), 200);

@@ -3,6 +3,7 @@
 // bad study files are usage errors that name file, line and key and write nothing.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <csignal>
 #include <sstream>
 
@@ -211,9 +212,22 @@ TEST(Study, ARunJudgesItsChampionAndItsPopulationOnTheTestSet) {
                           "experiment.test_every=5", "--set", "task.p_pf=0"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto s = read_json_file(out / "summary.json");
-  // The Acrobot counts the test starts that are not already in the capture region.
-  EXPECT_EQ(s.at("test_counted"), s.at("test_non_trivial"));
-  EXPECT_EQ(s.at("test_champion_solved"), s.at("test_solved_non_trivial"));
+  // The champion on each test start (champion_test.csv, written by the runner from its judging): the Acrobot counts
+  // the starts that are not already in the capture region (|θ1 − π/2| > 0.3).
+  const auto starts = read_csv(out / "champion_test.csv");
+  ASSERT_EQ(starts[0], (std::vector<std::string>{"theta1", "counts", "solved", "steps", "fitness"}));
+  int counted_starts = 0, counted_solved = 0, all_solved = 0;
+  for (std::size_t k = 1; k < starts.size(); ++k) {
+    const bool counts = starts[k][1] == "1", solved = starts[k][2] == "1";
+    EXPECT_EQ(counts, std::abs(std::stod(starts[k][0]) - 1.5707963267948966) > 0.3) << starts[k][0];
+    counted_starts += counts ? 1 : 0;
+    counted_solved += counts && solved ? 1 : 0;
+    all_solved += solved ? 1 : 0;
+  }
+  EXPECT_EQ(starts.size(), 1 + s.at("test_count").get<std::size_t>());
+  EXPECT_EQ(counted_starts, s.at("test_counted").get<int>());
+  EXPECT_EQ(counted_solved, s.at("test_champion_solved").get<int>());
+  EXPECT_EQ(all_solved, s.at("test_solved").get<int>());
   EXPECT_EQ(s.at("test_population_size"), 10);
   const double mean = s.at("test_population_mean_solved").get<double>();
   const int union_solved = s.at("test_population_union_solved").get<int>();

@@ -238,6 +238,7 @@ class PinballTask final : public Task, public Starts {
     for (const Vec& p : table_.starts) pts.push_back(Point{{p.x, p.y}});
     return pts;
   }
+  std::vector<std::string> point_names() const override { return {"x", "y", "xdot", "ydot"}; }
   // The position in the unit square. The velocity columns, (v + 1) / 2, are unbounded: a bounce or a thrust can take
   // a component past ±1 (nothing clamps it).
   ObservationBounds observation_bounds() const override {
@@ -267,24 +268,11 @@ class PinballTask final : public Task, public Starts {
     const Outcome o = run_episodes(*this, champion, one).front();
     r.metrics["start_steps"] = o.solved ? nlohmann::json(o.steps) : nlohmann::json(nullptr);
     r.metrics["start_fitness"] = o.fitness;
-    const auto tests = test_points();
-    const auto outcomes = run_episodes(*this, champion, tests);
-    neuroevo::Table table{{"x", "y", "goal", "steps", "fitness"}, {}};
-    int solved = 0;
-    for (std::size_t k = 0; k < tests.size(); ++k) {
-      solved += outcomes[k].solved ? 1 : 0;
-      table.rows.push_back({tests[k].values[0], tests[k].values[1], outcomes[k].solved ? 1.0 : 0.0,
-                            static_cast<double>(outcomes[k].steps), outcomes[k].fitness});
-    }
-    r.metrics["test_solved"] = solved;
-    r.metrics["test_count"] = tests.size();
     r.tables.emplace_back("champion_trajectory", policy_trajectory(*this, champion, start));
-    r.tables.emplace_back("champion_test", std::move(table));
     r.headline = o.solved
                      ? fmt::format("pinball ({}): the champion reaches the target in {} decisions", s_.table, o.steps)
                      : fmt::format("pinball ({}): the champion does not reach the target within {} decisions", s_.table,
                                    s_.max_steps);
-    r.headline += fmt::format("\ntest set: {}/{} starts reach the target", solved, tests.size());
     return r;
   }
 

@@ -229,29 +229,18 @@ class TruckTask final : public Task, public Starts {
       if (!std::isfinite(v)) throw UsageError("truck_reversal: a start value is not a finite number");
   }
 
+  std::vector<std::string> point_names() const override { return {"x", "y", "theta_trailer", "theta_cab"}; }
+  // The champion's path from the test start farthest from the dock (the runner judges the whole test set).
   TaskReport report(const Policy& champion) const override {
     TaskReport r;
     const auto tests = test_points();
-    const auto outcomes = run_episodes(*this, champion, tests);
-    Table table{{"x", "y", "theta_trailer", "theta_cab", "docked", "steps", "fitness"}, {}};
-    int docked = 0;
-    for (std::size_t k = 0; k < tests.size(); ++k) {
-      const auto& v = tests[k].values;
-      docked += outcomes[k].solved ? 1 : 0;
-      table.rows.push_back({v[0], v[1], v[2], v[3], outcomes[k].solved ? 1.0 : 0.0,
-                            static_cast<double>(outcomes[k].steps), outcomes[k].fitness});
-    }
-    r.metrics["test_docked"] = docked;
-    r.metrics["test_count"] = tests.size();
-    // The champion's path from the test start farthest from the dock.
     std::size_t far = 0;
     for (std::size_t k = 1; k < tests.size(); ++k)
       if (std::hypot(tests[k].values[0], tests[k].values[1]) > std::hypot(tests[far].values[0], tests[far].values[1]))
         far = k;
     r.tables.emplace_back("champion_trajectory", policy_trajectory(*this, champion, tests[far]));
-    r.tables.emplace_back("champion_test", std::move(table));
-    r.headline = fmt::format("truck: the champion docks from {} of {} test starts ({})", docked, tests.size(),
-                             s_.starts == StartMode::Koza ? "Koza's eight cases" : "the test grid");
+    r.headline =
+        fmt::format("truck: test starts are {}", s_.starts == StartMode::Koza ? "Koza's eight cases" : "the test grid");
     return r;
   }
 

@@ -319,24 +319,7 @@ TaskReport AcrobotTask::report(const Policy& champion) const {
   r.metrics["swing_up_steps"] = swing.solved ? nlohmann::json(swing.steps) : nlohmann::json(nullptr);
   r.metrics["swing_up_fitness"] = swing.fitness;
 
-  const auto tests = test_points();
-  const auto outcomes = run_episodes(*this, champion, tests);
-  int solved = 0, solved_non_trivial = 0, non_trivial = 0;
-  Table test{{"theta1", "trivial", "solved", "steps", "fitness"}, {}};
-  for (std::size_t k = 0; k < tests.size(); ++k) {
-    const bool trivial = is_trivial(tests[k]);
-    non_trivial += trivial ? 0 : 1;
-    solved += outcomes[k].solved ? 1 : 0;
-    solved_non_trivial += (outcomes[k].solved && !trivial) ? 1 : 0;
-    test.rows.push_back({tests[k].values[0], trivial ? 1.0 : 0.0, outcomes[k].solved ? 1.0 : 0.0,
-                         static_cast<double>(outcomes[k].steps), outcomes[k].fitness});
-  }
-  r.metrics["test_count"] = tests.size();
-  r.metrics["test_non_trivial"] = non_trivial;
-  r.metrics["test_solved"] = solved;
-  r.metrics["test_solved_non_trivial"] = solved_non_trivial;
   r.tables.emplace_back("champion_trajectory", policy_trajectory(*this, champion, start));
-  r.tables.emplace_back("champion_test", std::move(test));
 
   r.headline = swing.solved
                    ? fmt::format("swing-up: the champion reaches the capture region in {} decisions", swing.steps)
@@ -344,8 +327,6 @@ TaskReport AcrobotTask::report(const Policy& champion) const {
                          "swing-up: the champion does not reach the capture region from θ1 = {:.4f} within {} "
                          "decisions (G = {:.4f})",
                          s_.start_theta1, s_.max_steps, swing.fitness);
-  r.headline += fmt::format("\ntest set: {}/{} starts solved, {}/{} non-trivial", solved, tests.size(),
-                            solved_non_trivial, non_trivial);
   return r;
 }
 

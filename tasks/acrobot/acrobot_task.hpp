@@ -57,6 +57,7 @@ class AcrobotTask final : public Task, public Starts {
   Point parse_point(const std::string& text) const override;
   void check_point(const Point& p) const override;  // θ1, or θ1, θ2, θ̇1, θ̇2
   bool test_point_counts(const Point& p) const override { return !is_trivial(p); }
+  std::vector<std::string> point_names() const override { return {"theta1"}; }
   // θ1 on the circle (the angle between two starts), plus the other values of full states, Euclidean.
   double distance(const Point& a, const Point& b) const override;
   // Two offspring steps (2 × offset): a test start that close to a training start is covered.
@@ -65,7 +66,7 @@ class AcrobotTask final : public Task, public Starts {
   std::vector<std::pair<std::string, double>> spread(std::span<const Point> points) const override;
   std::optional<Point> success_point() const override { return Point{{s_.start_theta1}}; }
 
-  // swing_up_steps, swing_up_fitness and the test-set counts; tables champion_trajectory and champion_test.
+  // swing_up_steps, swing_up_fitness and the table champion_trajectory (the test set is judged by the runner).
   TaskReport report(const Policy& champion) const override;
 
   // Test points within the position tolerance of upright: doing nothing already solves them.

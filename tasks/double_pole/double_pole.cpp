@@ -221,6 +221,9 @@ class DoublePoleTask final : public Task, public Starts {
   const Starts* starts() const override { return this; }
   Point initial_point(Rng& /*rng*/) const override { return standard(); }
   Point offspring_point(std::span<const Point> /*survivors*/, Rng& /*rng*/) const override { return standard(); }
+  std::vector<std::string> point_names() const override {
+    return {"x", "dx", "theta1", "dtheta1", "theta2", "dtheta2"};
+  }
   std::vector<Point> test_points() const override { return {standard()}; }
   std::optional<Point> success_point() const override { return standard(); }
 
@@ -263,6 +266,9 @@ class DoublePoleNvTask final : public Task, public Starts {
   Point offspring_point(std::span<const Point> /*survivors*/, Rng& rng) const override { return training_start(rng); }
   // The generalization test (NEAT 1.2.1 pole2_epoch): x, ẋ, θ1, θ̇1 each at 0.05, 0.25, 0.5, 0.75 and 0.95 of
   // ±2.16 m, ±1.35 m/s, ±3.6° and ±8.6°/s, the short pole at rest: 5^4 = 625 starts.
+  std::vector<std::string> point_names() const override {
+    return {"x", "dx", "theta1", "dtheta1", "theta2", "dtheta2"};
+  }
   std::vector<Point> test_points() const override {
     constexpr std::array<double, 5> kFractions{0.05, 0.25, 0.5, 0.75, 0.95};
     // The fraction f of [−h, h]: f · 2h − h (2h is exact, so these are 1.2.1's own numbers bit for bit).

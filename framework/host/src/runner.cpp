@@ -4,6 +4,7 @@
 #include <array>
 #include <chrono>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -321,16 +322,50 @@ class SingleRun {
       evaluator_.record_solution();
   }
 
-  // The counted test points the champion solves (diagnostic episodes: not in the counts, never used for selection).
-  int champion_test_solved() const {
+  // The champion's outcome on every test point (diagnostic episodes: not in the counts, never used for selection).
+  std::vector<Outcome> champion_test() const {
     const Policy* champion = &algorithm_->champion();
     const auto id = algorithm_->champion_id();
-    const auto outcomes =
-        evaluator_.judge(std::span<const Policy* const>(&champion, 1), tests_.points,
-                         id ? std::span<const std::uint64_t>(&*id, 1) : std::span<const std::uint64_t>());
+    return evaluator_.judge(std::span<const Policy* const>(&champion, 1), tests_.points,
+                            id ? std::span<const std::uint64_t>(&*id, 1) : std::span<const std::uint64_t>());
+  }
+
+  // The counted test points the champion solves.
+  int champion_test_solved() const { return counted_solved(champion_test()); }
+
+  int counted_solved(const std::vector<Outcome>& outcomes) const {
     int solved = 0;
     for (std::size_t k = 0; k < outcomes.size(); ++k) solved += (outcomes[k].solved && tests_.counts[k] != 0) ? 1 : 0;
     return solved;
+  }
+
+  // champion_test.csv: per test point its values (named by Starts::point_names), whether it counts, and the
+  // champion's outcome; summary.json's test_count and test_solved (every test point); a headline line.
+  void write_champion_test(const std::vector<Outcome>& outcomes, nlohmann::json& s) {
+    std::size_t width = 0;
+    for (const Point& p : tests_.points) width = std::max(width, p.values.size());
+    auto names = task_->starts()->point_names();
+    for (std::size_t j = names.size(); j < width; ++j) names.push_back(fmt::format("v{}", j));
+    names.resize(width);
+    Table table{names, {}};
+    for (const char* c : {"counts", "solved", "steps", "fitness"}) table.columns.emplace_back(c);
+    int solved = 0;
+    for (std::size_t k = 0; k < tests_.points.size(); ++k) {
+      std::vector<double> row(width, std::numeric_limits<double>::quiet_NaN());
+      std::copy(tests_.points[k].values.begin(), tests_.points[k].values.end(), row.begin());
+      const Outcome& o = outcomes[k];
+      row.insert(row.end(), {static_cast<double>(tests_.counts[k]), o.solved ? 1.0 : 0.0, static_cast<double>(o.steps),
+                             o.fitness});
+      table.rows.push_back(std::move(row));
+      solved += o.solved ? 1 : 0;
+    }
+    std::ostringstream csv;
+    write_csv(csv, table);
+    write_file_atomic(dir_ / "champion_test.csv", csv.str());
+    s["test_count"] = tests_.points.size();
+    s["test_solved"] = solved;
+    test_headline_ = fmt::format("test set: {}/{} starts solved, {}/{} of those that count", solved,
+                                 tests_.points.size(), counted_solved(outcomes), tests_.counted);
   }
 
   // Generalization read three ways: the champion's count of counted test points solved, the mean count
@@ -339,8 +374,10 @@ class SingleRun {
   void judge_population(nlohmann::json& s) {
     if (tests_.points.empty()) return;
     const auto members = algorithm_->population();
+    const auto champion = champion_test();
+    write_champion_test(champion, s);
     s["test_counted"] = tests_.counted;
-    s["test_champion_solved"] = champion_test_solved();
+    s["test_champion_solved"] = counted_solved(champion);
     if (members.empty()) return;
     std::vector<const Policy*> policies;
     policies.reserve(members.size());
@@ -497,6 +534,7 @@ class SingleRun {
     for (const auto& [k, v] : extra.items()) s[k] = v;
     write_json_atomic(dir_ / "summary.json", s);
     headline_ = report.headline;
+    if (!test_headline_.empty()) headline_ += (headline_.empty() ? "" : "\n") + test_headline_;
     return s;
   }
 
@@ -517,6 +555,7 @@ class SingleRun {
   double wall_before_ = 0.0;
   bool header_written_ = false;
   std::string headline_;
+  std::string test_headline_;
 };
 
 // The config a finished run (--from DIR) was made with: its checkpoint's copy.

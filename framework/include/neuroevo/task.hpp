@@ -123,6 +123,8 @@ class Starts {
   // before a run uses them). Accepts any point by default.
   virtual void check_point(const Point& /*p*/) const {}
 
+  // Names of a point's values, the first columns of champion_test.csv (v0, v1, … when empty, the default).
+  virtual std::vector<std::string> point_names() const { return {}; }
   // The distance between two points, for the point-selection key (PointRules: the nearest-neighbour term of SCM's
   // point key) and the test-set coverage below. Euclidean over the values by default (a missing value counts as 0).
   virtual double distance(const Point& a, const Point& b) const;
