@@ -11,5 +11,12 @@ target_link_libraries(neuroevo PRIVATE neuroevo_cli neuroevo::framework neuroevo
 neuroevo_link_builtins(neuroevo)
 set_target_properties(neuroevo PROPERTIES BUILD_RPATH "$<TARGET_FILE_DIR:neuroevo_framework>"
                                           INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
-install(FILES ${PROJECT_SOURCE_DIR}/scripts/study_analyze.py ${PROJECT_SOURCE_DIR}/scripts/study_stats.py
+# The analysis step and the run pictures: the scripts, the pure-Python part of the package they use
+# (neuroevo.analysis, which needs no compiled module) and the built-in tasks' picture scripts.
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/scripts/study_analyze.py ${PROJECT_SOURCE_DIR}/scripts/plot_run.py
         DESTINATION ${CMAKE_INSTALL_DATADIR}/neuroevo)
+install(FILES ${PROJECT_SOURCE_DIR}/python/neuroevo/__init__.py DESTINATION ${CMAKE_INSTALL_DATADIR}/neuroevo/python/neuroevo)
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/python/neuroevo/analysis DESTINATION ${CMAKE_INSTALL_DATADIR}/neuroevo/python/neuroevo
+        FILES_MATCHING PATTERN "*.py")
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/scripts/pictures DESTINATION ${CMAKE_INSTALL_DATADIR}/neuroevo
+        FILES_MATCHING PATTERN "*.py")

@@ -39,6 +39,8 @@ add_library(neuroevo::host ALIAS neuroevo_host)
 target_include_directories(neuroevo_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/host/include)
 target_link_libraries(neuroevo_host PUBLIC neuroevo::framework PRIVATE neuroevo_warnings yaml-cpp fmt::fmt
                                                                        spdlog::spdlog)
+# A built-in task's picture scripts (pictures.json) are found here when neuroevo is not installed.
+target_compile_definitions(neuroevo_host PRIVATE NEUROEVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The Cluster's transport: MPI when the build has it, else the one-process stand-in.
 if(NEUROEVO_HAVE_MPI)
   target_sources(neuroevo_host PRIVATE host/src/mpi_cluster.cpp)

@@ -13,10 +13,10 @@ target_link_libraries(neuroevo_python_module PRIVATE neuroevo_cli neuroevo::fram
 neuroevo_link_builtins(neuroevo_python_module)
 add_dependencies(neuroevo_python_module neuroevo neuroevo_python_tasks)
 
-file(GLOB package_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/neuroevo/*.py)
-foreach(source IN LISTS package_sources)
-  get_filename_component(name ${source} NAME)
-  configure_file(${source} ${CMAKE_BINARY_DIR}/python/neuroevo/${name} COPYONLY)
+file(GLOB_RECURSE package_sources CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/neuroevo
+     ${CMAKE_CURRENT_SOURCE_DIR}/neuroevo/*.py)
+foreach(name IN LISTS package_sources)
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/neuroevo/${name} ${CMAKE_BINARY_DIR}/python/neuroevo/${name} COPYONLY)
 endforeach()
 file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/python/neuroevo/_paths.py CONTENT
   "# Written by python/CMakeLists.txt: the build's own executable, which studies start their runs as.\nEXECUTABLE = \"$<TARGET_FILE:neuroevo>\"\n")

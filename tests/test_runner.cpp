@@ -91,6 +91,11 @@ TEST(Runner, WritesEveryOutputFile) {
     EXPECT_TRUE(s.contains(k)) << k;
   EXPECT_EQ(rows(out / "generations.csv"), 12);
   EXPECT_EQ(rows(out / "champion_test.csv"), 200);
+  // The Acrobot's declared picture, with the script that draws it (neuroevo.analysis.run).
+  const auto pictures = read_json_file(out / "pictures.json");
+  ASSERT_EQ(pictures.size(), 1u);
+  EXPECT_EQ(pictures[0].at("file"), "trajectory.png");
+  EXPECT_TRUE(std::filesystem::exists(pictures[0].at("script").get<std::string>())) << pictures[0];
   // The trajectory is the champion's swing-up episode: as many rows as its decisions.
   const auto e =
       run_cli({"evaluate", (out / "champion.json").string(), "--task", "acrobot_swingup", "--set", "max_steps=120"});

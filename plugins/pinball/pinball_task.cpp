@@ -239,6 +239,8 @@ class PinballTask final : public Task, public Starts {
     return pts;
   }
   std::vector<std::string> point_names() const override { return {"x", "y", "xdot", "ydot"}; }
+  // pinball_path.png: the table and the ball's path (pinball_pictures.py, beside the plug-in).
+  std::vector<Picture> pictures() const override { return {{"pinball_path.png", "pinball_pictures.py"}}; }
   // The position in the unit square. The velocity columns, (v + 1) / 2, are unbounded: a bounce or a thrust can take
   // a component past ±1 (nothing clamps it).
   ObservationBounds observation_bounds() const override {

@@ -16,4 +16,8 @@ set_target_properties(truck_reversal PROPERTIES PREFIX "")
 if(TARGET neuroevo_warnings)
   target_link_libraries(truck_reversal PRIVATE neuroevo_warnings)
   set_target_properties(truck_reversal PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/plugins)
+  # The picture script the task declares (Task::pictures) lives beside the plug-in's file.
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/truck_pictures.py ${CMAKE_BINARY_DIR}/plugins/truck_pictures.py COPYONLY)
+else()
+  configure_file(${CMAKE_CURRENT_SOURCE_DIR}/truck_pictures.py ${CMAKE_CURRENT_BINARY_DIR}/truck_pictures.py COPYONLY)
 endif()

@@ -230,6 +230,8 @@ class TruckTask final : public Task, public Starts {
   }
 
   std::vector<std::string> point_names() const override { return {"x", "y", "theta_trailer", "theta_cab"}; }
+  // truck_path.png: the trailer's path with the truck drawn along it (truck_pictures.py, beside the plug-in).
+  std::vector<Picture> pictures() const override { return {{"truck_path.png", "truck_pictures.py"}}; }
   // The champion's path from the test start farthest from the dock (the runner judges the whole test set).
   TaskReport report(const Policy& champion) const override {
     TaskReport r;

@@ -19,11 +19,28 @@ import csv
 import os
 import pathlib
 
-from . import _core
+try:
+    from . import _core
+except ImportError as _missing:  # the source tree without a build: neuroevo.analysis still works
+    class UsageError(ValueError):
+        pass
 
-UsageError = _core.UsageError
-Policy = _core.Policy
-Controller = _core.Controller
+    class _NotBuilt:
+        def __init__(self, why):
+            self.why = why
+
+        def __getattr__(self, name):
+            raise ImportError(f"neuroevo.{name} needs the compiled module neuroevo._core, which is not built here "
+                              f"({self.why}); build the project and use PYTHONPATH=build/python (docs/python.md)")
+
+    _core = _NotBuilt(_missing)
+
+    def __getattr__(name):
+        return getattr(_core, name)
+else:
+    UsageError = _core.UsageError
+    Policy = _core.Policy
+    Controller = _core.Controller
 
 __all__ = ["run", "resume", "study", "list", "describe", "load_policy", "load_plugin", "Policy", "Controller",
            "UsageError", "executable"]

@@ -58,6 +58,8 @@ class AcrobotTask final : public Task, public Starts {
   void check_point(const Point& p) const override;  // θ1, or θ1, θ2, θ̇1, θ̇2
   bool test_point_counts(const Point& p) const override { return !is_trivial(p); }
   std::vector<std::string> point_names() const override { return {"theta1"}; }
+  // trajectory.png: the champion's swing-up (scripts/pictures/acrobot_pictures.py).
+  std::vector<Picture> pictures() const override { return {{"trajectory.png", "acrobot_pictures.py"}}; }
   // θ1 on the circle (the angle between two starts), plus the other values of full states, Euclidean.
   double distance(const Point& a, const Point& b) const override;
   // Two offspring steps (2 × offset): a test start that close to a training start is covered.

@@ -1,12 +1,14 @@
-"""The study statistics wrapper (scripts/study_stats.py) on fixed data whose results are known by hand."""
+"""The study statistics (neuroevo.analysis.stats) and the analysis step (neuroevo.analysis.study, tables, figures) on
+fixed data whose results are known by hand. Runs from the source tree: the compiled module is not needed."""
 
 import math
 import sys
 import unittest
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts"))
-import study_stats as st  # noqa: E402
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "python"))
+from neuroevo.analysis import stats as st  # noqa: E402
+from neuroevo.analysis import tables as tb  # noqa: E402
 
 
 class Describe(unittest.TestCase):
@@ -120,7 +122,7 @@ class PerTestStart(unittest.TestCase):
     def test_shares_from_population_tables(self):
         import csv
         import tempfile
-        import study_analyze as sa
+        from neuroevo.analysis import study as sa
         with tempfile.TemporaryDirectory() as tmp:
             study = Path(tmp)
             rows = []
@@ -155,7 +157,7 @@ class AgainstThePaper(unittest.TestCase):
                 "measures": {m: {"per_arm": {"a": {"mean": 10.0, "mean_ci95": (8.0, 12.0)}}} for m in measures}}
 
     def test_a_key_that_is_a_measure_compares_with_that_measure(self):
-        import study_analyze as sa
+        from neuroevo.analysis import study as sa
         # A study measuring a run field named `generalization` (the non-Markov pole's) compares the paper's figure
         # with it, not with the Acrobot's three test-set readings.
         c = sa.paper_comparisons({"a": {"generalization": 13.0, "success": 1.0}},
@@ -163,25 +165,24 @@ class AgainstThePaper(unittest.TestCase):
         self.assertEqual([(x["measure"], x["inside"]) for x in c], [("generalization", False), ("success", False)])
 
     def test_generalization_stands_for_the_test_set_readings(self):
-        import study_analyze as sa
+        from neuroevo.analysis import study as sa
         c = sa.paper_comparisons({"a": {"generalization": 9.0}},
                                  self.result(["test_champion_solved", "test_population_mean_solved"]))
         self.assertEqual([(x["measure"], x["inside"]) for x in c],
                          [("test_champion_solved", True), ("test_population_mean_solved", True)])
 
     def test_a_figure_with_no_measure_is_bad_input(self):
-        import study_analyze as sa
+        from neuroevo.analysis import study as sa
         with self.assertRaisesRegex(sa.BadInput, r"analysis.paper.a.steps: the study has no measure 'steps'"):
             sa.paper_comparisons({"a": {"steps": 80}}, self.result(["test_champion_solved"]))
 
 
 class TestStartMaps(unittest.TestCase):
     def test_location_means_average_the_counted_starts_at_each_place(self):
-        import study_analyze as sa
         # Two headings at (25, 0), one at (50, 0); the third start at (25, 0) does not count.
         xs, ys = [25, 25, 25, 50], [0, 0, 0, 0]
         rate, counted = [1.0, 0.5, 0.0, 0.25], [True, True, False, True]
-        self.assertEqual(sorted(sa.location_means(xs, ys, rate, counted)), [(25, 0, 0.75), (50, 0, 0.25)])
+        self.assertEqual(sorted(tb.location_means(xs, ys, rate, counted)), [(25, 0, 0.75), (50, 0, 0.25)])
 
 
 if __name__ == "__main__":
@@ -194,7 +195,7 @@ class TrainingPoints(unittest.TestCase):
 
     def test_final_spread_and_the_map(self):
         import tempfile
-        import study_analyze as sa
+        from neuroevo.analysis import study as sa
         with tempfile.TemporaryDirectory() as tmp:
             study = Path(tmp)
             rows = []
@@ -211,10 +212,37 @@ class TrainingPoints(unittest.TestCase):
             figures = study / "figures"
             figures.mkdir()
             made = []
-            final = sa.training_spread(study, rows, {"a": "A"}, figures, made)
+            from neuroevo.analysis import figures as fg
+            curves = sa.training_curves(study, rows, {"a": "A"})
+            final = sa.training_spread(curves)
+            fg.training_spread(curves, {"a": "A"}, figures, made)
             self.assertEqual(final["a"]["points_distinct"]["median"], 41.5)
             self.assertAlmostEqual(final["a"]["points_test_coverage"]["mean"], 0.5)
             self.assertNotIn("points_theta1_sd", final["a"])
-            sa.training_points_map(study, rows, {"a": "A"}, figures, made)
+            fg.training_points_map(study, rows, {"a": "A"}, figures, made)
             self.assertEqual(made, ["training_spread", "training_points"])
             self.assertTrue((figures / "training_points.png").exists())
+
+
+class RunPictures(unittest.TestCase):
+    """neuroevo.analysis.run: the generic pictures of a run folder and the ones its task declares in pictures.json,
+    each drawn by the script the task names."""
+
+    def test_declared_pictures_are_drawn_by_their_scripts(self):
+        import json
+        import tempfile
+        from neuroevo.analysis import run as rn
+        with tempfile.TemporaryDirectory() as tmp:
+            d = Path(tmp)
+            (d / "generations.csv").write_text("generation,best_fitness,mean_fitness,champion_fitness,wall_seconds\n"
+                                               "1,0.5,0.25,0.5,0.1\n2,0.75,0.5,0.75,0.2\n")
+            (d / "champion_test.csv").write_text("x,y,counts,solved,steps,fitness\n0,0,1,1,5,0.9\n1,0,0,0,9,0.1\n")
+            (d / "config.yaml").write_text("task:\n  name: mine\n  size: 3\n")
+            script = d / "my_pictures.py"
+            script.write_text("def draw(run, out, task):\n    out.write_text(f\"{task['name']} {task['size']}\")\n")
+            (d / "pictures.json").write_text(json.dumps([{"file": "mine.png", "script": str(script)}]))
+            made = rn.draw(d)
+            self.assertEqual([p.name for p in made], ["fitness.png", "test_set.png", "mine.png"])
+            self.assertEqual((d / "mine.png").read_text(), "mine 3")  # the script got the task's config section
+            (d / "pictures.json").write_text(json.dumps([{"file": "x.png", "script": str(d / "gone.py")}]))
+            self.assertEqual(rn.main(["run", str(d)]), 2)

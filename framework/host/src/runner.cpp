@@ -322,6 +322,29 @@ class SingleRun {
       evaluator_.record_solution();
   }
 
+  // pictures.json: the pictures the task declares, each with its script's path (beside the plug-in's file; for a
+  // built-in task in share/neuroevo/pictures of an installed neuroevo, else in the source tree's scripts/pictures).
+  void write_pictures() {
+    const auto pictures = task_->pictures();
+    if (pictures.empty()) return;
+    const std::string& origin = registry_.task(resolved_.task_name).origin;
+    std::filesystem::path folder;
+    if (origin != "built-in") {
+      folder = std::filesystem::path(origin).parent_path();
+    } else {
+      std::error_code ec;
+      const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+      const auto installed = exe.parent_path().parent_path() / "share" / "neuroevo" / "pictures";
+      folder = !ec && std::filesystem::is_directory(installed)
+                   ? installed
+                   : std::filesystem::path(NEUROEVO_SOURCE_DIR) / "scripts" / "pictures";
+    }
+    nlohmann::json list = nlohmann::json::array();
+    for (const auto& p : pictures)
+      list.push_back({{"file", p.file}, {"script", std::filesystem::absolute(folder / p.script).string()}});
+    write_json_atomic(dir_ / "pictures.json", list);
+  }
+
   // The champion's outcome on every test point (diagnostic episodes: not in the counts, never used for selection).
   std::vector<Outcome> champion_test() const {
     const Policy* champion = &algorithm_->champion();
@@ -532,6 +555,7 @@ class SingleRun {
     judge_population(s);
     const nlohmann::json extra = algorithm_->summary_fields();
     for (const auto& [k, v] : extra.items()) s[k] = v;
+    write_pictures();
     write_json_atomic(dir_ / "summary.json", s);
     headline_ = report.headline;
     if (!test_headline_.empty()) headline_ += (headline_.empty() ? "" : "\n") + test_headline_;

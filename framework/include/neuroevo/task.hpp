@@ -150,6 +150,16 @@ struct Table {
   std::vector<std::vector<double>> rows;
 };
 
+// A picture of a finished run that the task knows how to draw: `script` is a Python file with
+//     def draw(run_dir: pathlib.Path, out: pathlib.Path, task: dict) -> None
+// (task: the task section of the run's config), found next to the plug-in's file (a built-in task's, in the
+// pictures folder of neuroevo's scripts). The runner lists them in pictures.json; `neuroevo.analysis.run` (and
+// scripts/plot_run.py) draws them.
+struct Picture {
+  std::string file;    // e.g. "truck_path.png", written into the run folder
+  std::string script;  // e.g. "truck_pictures.py"
+};
+
 struct TaskReport {
   nlohmann::json metrics = nlohmann::json::object();  // merged into summary.json
   std::vector<std::pair<std::string, Table>> tables;  // written as <name>.csv next to summary.json
@@ -186,6 +196,7 @@ class Task {
   virtual bool has_goal() const { return success_point().has_value(); }
   virtual bool solves(const Policy& policy) const;
   virtual TaskReport report(const Policy& /*champion*/) const { return {}; }
+  virtual std::vector<Picture> pictures() const { return {}; }
 };
 
 // Plays an open batch to its end with a fresh controller of `policy` acting in `space`; the outcomes of its lanes.

@@ -19,6 +19,7 @@ class DiscretizedTask final : public Task {
   int observation_size() const override { return inner_->observation_size(); }
   std::vector<std::string> observation_names() const override { return inner_->observation_names(); }
   ObservationBounds observation_bounds() const override { return inner_->observation_bounds(); }
+  std::vector<Picture> pictures() const override { return inner_->pictures(); }
   ActionSpace action_space() const override { return space_; }
   int max_steps() const override { return inner_->max_steps(); }
   std::pair<double, double> fitness_range() const override { return inner_->fitness_range(); }
