@@ -1,8 +1,6 @@
 """Pinball's picture (Task::pictures): pinball_path.png, the table's obstacles, the target and the ball's path from
 the table's start. Called by neuroevo.analysis.run with draw(run_dir, out, task); it lives beside the plug-in's file
 (the build copies it and the built-in tables there)."""
-import csv
-import math
 from pathlib import Path
 
 import matplotlib
@@ -11,10 +9,7 @@ matplotlib.use("Agg")
 import matplotlib.patches  # noqa: E402
 import matplotlib.pyplot as plt  # noqa: E402
 
-
-def read_csv(path):
-    with open(path, newline="") as f:
-        return [{k: float(v) if v != "" else math.nan for k, v in row.items()} for row in csv.DictReader(f)]
+from neuroevo.analysis.tables import read_numbers as read_csv  # noqa: E402  (run.draw puts the package on the path)
 
 
 def pinball_table(task):

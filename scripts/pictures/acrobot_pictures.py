@@ -1,7 +1,6 @@
 """The Acrobot's picture (Task::pictures): trajectory.png, the champion's episode from the hanging start (θ1, the
 second link's angle, F_p, G so far and the torque by decision). Called by neuroevo.analysis.run with
 draw(run_dir, out, task)."""
-import csv
 import math
 
 import matplotlib
@@ -9,10 +8,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-
-def read_csv(path):
-    with open(path, newline="") as f:
-        return [{k: float(v) if v != "" else math.nan for k, v in row.items()} for row in csv.DictReader(f)]
+from neuroevo.analysis.tables import read_numbers as read_csv  # noqa: E402  (run.draw puts the package on the path)
 
 
 def draw(run, out, task):

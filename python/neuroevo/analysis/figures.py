@@ -13,7 +13,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .tables import GENERALIZATION, SPREAD, as_percent, location_means, per_start_values, read_csv, run_dir, values  # noqa: E402,E501
+from .tables import GENERALIZATION, SPREAD, arm_tables, as_percent, location_means, per_start_values, read_csv, run_dir, values  # noqa: E402,E501
 
 def save(fig, figures: Path, name: str, made: list):
     for ext in ("png", "svg"):
@@ -90,16 +90,7 @@ def training_points_map(study_dir, rows, labels, figures, made):
     """The paper's 'trained from uniform starts' made visible: for each arm, the share of training points in each
     bin of the first start value (θ1 for the Acrobot) by generation, pooled over the runs (training_points.csv,
     written with experiment.points_every)."""
-    data = {}
-    for arm in labels:
-        frames = []
-        for r in rows:
-            f = run_dir(study_dir, r) / "training_points.csv"
-            if r["arm"] == arm and f.exists():
-                frames.append(read_csv(f))
-        frames = [fr for fr in frames if fr and "v0" in fr[0]]
-        if frames:
-            data[arm] = frames
+    data = arm_tables(study_dir, rows, labels, "training_points.csv", "v0")
     if not data:
         return
     lo = min(min(p["v0"] for p in fr) for frames in data.values() for fr in frames)

@@ -17,23 +17,13 @@ import sys
 from pathlib import Path
 
 from . import stats as st
-from .tables import (DEFAULT_MEASURES, GENERALIZATION, SPREAD, BadInput, as_percent, by_seed, fmt, load,
-                     per_start_tables, per_start_values, read_csv, run_dir, values)
+from .tables import (DEFAULT_MEASURES, arm_tables, GENERALIZATION, SPREAD, BadInput, as_percent, by_seed, fmt, load,
+                     per_start_tables, per_start_values, values)
 
 
 def training_curves(study_dir: Path, rows: list, labels: dict) -> dict:
     """Each arm's runs' generations.csv rows, for the runs that log the training points' spread."""
-    curves = {}
-    for arm in labels:
-        per_run = []
-        for r in rows:
-            g = run_dir(study_dir, r) / "generations.csv"
-            if r["arm"] == arm and g.exists():
-                per_run.append(read_csv(g))
-        per_run = [run for run in per_run if run and "points_distinct" in run[0]]
-        if per_run:
-            curves[arm] = per_run
-    return curves
+    return arm_tables(study_dir, rows, labels, "generations.csv", "points_distinct")
 
 
 def training_spread(curves: dict) -> dict:

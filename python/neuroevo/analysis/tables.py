@@ -80,6 +80,24 @@ def fmt(x, digits=3):
 def run_dir(study_dir: Path, row: dict) -> Path:
     return study_dir / row["arm"] / f"run-{int(row['run']):03d}"
 
+def arm_tables(study_dir: Path, rows: list, labels: dict, file: str, column: str) -> dict:
+    """Per arm, the table `file` of each of its run folders that has one with a `column`."""
+    out = {}
+    for arm in labels:
+        per_run = [read_csv(run_dir(study_dir, r) / file) for r in rows
+                   if r["arm"] == arm and (run_dir(study_dir, r) / file).exists()]
+        per_run = [t for t in per_run if t and column in t[0]]
+        if per_run:
+            out[arm] = per_run
+    return out
+
+
+def read_numbers(path: Path) -> list[dict]:
+    """A CSV file of numbers (an empty cell is NaN), as the picture scripts read a run's tables."""
+    with open(path, newline="") as f:
+        return [{k: float(v) if v != "" else math.nan for k, v in row.items()} for row in csv.DictReader(f)]
+
+
 def per_start_tables(study_dir, rows, arms) -> dict:
     """Per test start and arm: the share of runs whose champion solves it and the mean share of the final
     populations solving it, with the starts' first coordinate and whether each counts (is non-trivial). Arms may
