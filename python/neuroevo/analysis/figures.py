@@ -13,7 +13,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .tables import GENERALIZATION, SPREAD, arm_tables, as_percent, location_means, per_start_values, read_csv, run_dir, values  # noqa: E402,E501
+from .tables import (GENERALIZATION, SPREAD, arm_tables, as_percent, location_means,  # noqa: E402
+                     per_start_values, read_csv, run_dir, values)
 
 def save(fig, figures: Path, name: str, made: list):
     for ext in ("png", "svg"):

@@ -17,8 +17,8 @@ import sys
 from pathlib import Path
 
 from . import stats as st
-from .tables import (DEFAULT_MEASURES, arm_tables, GENERALIZATION, SPREAD, BadInput, as_percent, by_seed, fmt, load,
-                     per_start_tables, per_start_values, values)
+from .tables import (DEFAULT_MEASURES, GENERALIZATION, SPREAD, BadInput, arm_tables, as_percent, by_seed, fmt,
+                     load, per_start_tables, per_start_values, values)
 
 
 def training_curves(study_dir: Path, rows: list, labels: dict) -> dict:

@@ -13,7 +13,9 @@ GENERALIZATION = [("test_champion_solved", "champion"),
                   ("test_population_mean_solved", "population mean"),
                   ("test_population_union_solved", "population union")]
 
-DEFAULT_MEASURES = ["swing_up_steps"] + [m for m, _ in GENERALIZATION]
+# Without analysis.measures a study compares the test-set readings every task with a test set has; a task's own
+# measure (the Acrobot's swing_up_steps, the double pole's generalization) is named in the study file.
+DEFAULT_MEASURES = [m for m, _ in GENERALIZATION]
 
 # Columns of champion_test.csv that are not a start's coordinates.
 OUTCOME_COLUMNS = {"counts", "solved", "steps", "fitness", "trivial", "docked", "goal"}

@@ -17,7 +17,7 @@
 //                                  # arm, which this arm's experiment continues (`neuroevo run --from`): a two-level
 //                                  # SBB arm from a one-level one. The results are those of runs from the start.
 //   analysis:                      # read by the analysis step
-//     measures: [swing_up_steps]   # summary fields to describe and compare (default: see study_analyze.py)
+//     measures: [swing_up_steps]   # summary fields to describe and compare (default: the test-set readings)
 //     success: solved              # the summary field that says a run succeeded
 //     reference: 82                # a line on the first measure's figure (Boone's A* for the swing-up)
 //     reference_label: "Boone's A*"
