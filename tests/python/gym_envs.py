@@ -153,3 +153,16 @@ class Faulty(CartPole):
             if self.fault == "four":
                 return obs, reward, terminated, info
         return obs, reward, terminated, truncated, info
+
+
+class SlowCartPole(CartPole):
+    """A CartPole whose step takes `delay` seconds: a command-line run is interrupted while Python steps."""
+
+    def __init__(self, delay=0.0005):
+        super().__init__()
+        self.delay = delay
+
+    def step(self, action):
+        import time
+        time.sleep(self.delay)
+        return super().step(action)

@@ -173,6 +173,36 @@ class PackageTest(unittest.TestCase):
         resumed = neuroevo.resume(self.dir / "cut", quiet=True)["summary"]
         self.assertEqual(without_wall(resumed), without_wall(whole))
 
+    def test_ctrl_c_on_the_command_line_while_python_steps_checkpoints_and_resumes(self):
+        # The CLI embeds the interpreter without Python's signal handlers: SIGINT reaches the runner while an
+        # environment's step runs in Python, the generation ends, a checkpoint is written (exit 130), and --resume
+        # finishes the run the uninterrupted one is.
+        import time
+        import yaml
+        config = self.dir / "slow.yaml"
+        config.write_text(yaml.safe_dump(cartpole_config(generations=4, max_steps=100,
+                                                         **{"class": "gym_envs:SlowCartPole"})))
+        env = dict(os.environ, NEUROEVO_PLUGIN_PATH=str(pathlib.Path(neuroevo._core.__file__).parents[2] / "plugins"))
+        whole = subprocess.run([neuroevo.executable(), "run", str(config), "--out", str(self.dir / "whole"), "--quiet"],
+                               env=env, capture_output=True, text=True)
+        self.assertEqual(whole.returncode, 0, whole.stderr)
+        run = subprocess.Popen([neuroevo.executable(), "run", str(config), "--out", str(self.dir / "cut"), "--quiet"],
+                               env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        log = self.dir / "cut" / "generations.csv"
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline and not (log.exists() and len(log.read_text().splitlines()) >= 2):
+            time.sleep(0.01)  # the first generation is logged: the run is in its episodes now
+        run.send_signal(signal.SIGINT)
+        _, err = run.communicate(timeout=120)
+        self.assertEqual(run.returncode, 130, err)
+        self.assertTrue((self.dir / "cut" / "checkpoint.json").exists())
+        self.assertFalse((self.dir / "cut" / "summary.json").exists())
+        resumed = subprocess.run([neuroevo.executable(), "run", "--resume", str(self.dir / "cut"), "--quiet"],
+                                 env=env, capture_output=True, text=True)
+        self.assertEqual(resumed.returncode, 0, resumed.stderr)
+        self.assertEqual(without_wall(json.loads((self.dir / "cut" / "summary.json").read_text())),
+                         without_wall(json.loads((self.dir / "whole" / "summary.json").read_text())))
+
     def test_an_exception_in_the_progress_callback_stops_the_run_after_a_checkpoint(self):
         def fail(progress):
             if progress["generation"] == 1:
