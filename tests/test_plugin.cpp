@@ -2,6 +2,8 @@
 // NEUROEVO_PLUGIN_PATH, and clear errors for every way loading can fail.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "neuroevo/errors.hpp"
 #include "neuroevo/plugin.hpp"
 #include "support/cli.hpp"
@@ -97,6 +99,11 @@ TEST(Plugin, AnExperimentRunsWithAPluginTask) {
   // A linear policy easily learns to walk towards the origin from x = 3 (the task's success point).
   EXPECT_EQ(s.at("solved"), true);
   EXPECT_TRUE(s.at("evaluations_to_solve").is_number());
+  // The runner's test-set table names the values of a task that names none v0, v1, …: line_walk's four starts.
+  const std::string table = neuroevo::test::slurp(out / "champion_test.csv");
+  EXPECT_EQ(table.substr(0, table.find('\n')), "v0,counts,solved,steps,fitness");
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 5);
+  EXPECT_EQ(s.at("test_count"), 4);
 
   // The same through the search path, and `list` shows where it came from.
   r = run_cli({"list"}, "",
