@@ -343,8 +343,13 @@ TEST(CodeFamily, SettingsOffByDefaultAndBadCombinationsRefused) {
 TEST(SpreadColumns, GenerationsCsvAndTrainingPointsSurviveAResume) {
   test::TempDir dir;
   const auto config = test::source_path("configs/quick/acrobot_generalization_sbb.yaml").string();
-  const std::vector<std::string> sets{"--set", "algorithm.generations=20",      "--set",  "experiment.points_every=5",
-                                      "--set", "experiment.checkpoint_every=5", "--quiet"};
+  // Small populations and short episodes, so that the sanitizer build runs it in seconds too.
+  const std::vector<std::string> sets{
+      "--set",  "algorithm.generations=20",      "--set", "experiment.points_every=5",
+      "--set",  "experiment.checkpoint_every=5", "--set", "algorithm.host_population=20",
+      "--set",  "algorithm.host_gap=10",         "--set", "algorithm.point_population=12",
+      "--set",  "algorithm.point_gap=3",         "--set", "task.max_steps=40",
+      "--quiet"};
   auto args = [&](const std::string& out) {
     std::vector<std::string> a{"run", config, "--out", (dir / out).string()};
     a.insert(a.end(), sets.begin(), sets.end());
@@ -368,7 +373,7 @@ TEST(SpreadColumns, GenerationsCsvAndTrainingPointsSurviveAResume) {
     }
     generations.insert(line.substr(0, line.find(',')));
   }
-  EXPECT_EQ(rows, 1 + 4 * 120);  // generations 5, 10, 15, 20 × 120 points
+  EXPECT_EQ(rows, 1 + 4 * 12);  // generations 5, 10, 15, 20 × 12 points
   EXPECT_EQ(generations, (std::set<std::string>{"5", "10", "15", "20"}));
   const std::string log = test::slurp(dir / "whole" / "generations.csv");
   EXPECT_NE(log.find(",points_distinct,points_test_coverage,points_theta1_sd,"), std::string::npos)
@@ -390,6 +395,11 @@ TEST(CodeFamily, AllMechanismsGiveTheSameRunAtAnyThreadCount) {
                                         "--set",     "algorithm.prune=true",
                                         "--set",     "algorithm.points_per_level=true",
                                         "--set",     "algorithm.freeze_champion=true",
+                                        "--set",     "algorithm.host_population=20",
+                                        "--set",     "algorithm.host_gap=10",
+                                        "--set",     "algorithm.point_population=12",
+                                        "--set",     "algorithm.point_gap=3",
+                                        "--set",     "task.max_steps=40",
                                         "--threads", threads,
                                         "--quiet"};
     ASSERT_EQ(test::run_cli(args).exit_code, 0);
