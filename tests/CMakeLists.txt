@@ -67,7 +67,8 @@ if(NEUROEVO_HAVE_MPI)
 endif()
 
 # The Python tests, found by unittest's discovery in tests/python: neuroevo.analysis (the study statistics, the
-# analysis step, a run's pictures; from the source tree, on Debian's Python with scipy) and, in a build with the Python package, the package and the Python-task bridge.
+# analysis step, a run's pictures; from the source tree, on Debian's Python with scipy) and, in a build with the
+# Python package, the package and the Python-task bridge.
 if(NEUROEVO_HAVE_PYTHON)
   set(python_tests "test_*.py")
 else()
