@@ -168,3 +168,30 @@ TEST(TruckTask, SimulateNamesTheStateColumnsAndTakesThreeOrFourStartValues) {
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.err.find("a start is x, y, θt and θc (or x, y, θt), not 2 values"), std::string::npos) << bad.err;
 }
+
+TEST(TruckTask, TestGridCoverageIsMeasuredInGridSteps) {
+  // The distance is in steps of the test grid, and a start is covered within half a step: the grid covers itself
+  // wholly, one grid start covers only itself, a start 0.6 steps off the grid none, and one half way between two
+  // columns both.
+  const auto task = test::make_task("truck_reversal", {{"starts", {"uniform", "t"}}});
+  const Starts& starts = *task->starts();
+  const auto grid = starts.test_points();
+  ASSERT_EQ(grid.size(), 100u);
+  EXPECT_DOUBLE_EQ(*test_coverage(starts, grid), 1.0);
+  const std::vector<Point> one{grid[37]};
+  EXPECT_DOUBLE_EQ(*test_coverage(starts, one), 0.01);
+  EXPECT_DOUBLE_EQ(starts.distance(grid[0], grid[25]), 1.0);  // the next column of x: 25 m
+  Point outside = grid[0];                                    // x = 25, y = −60 (the first row), θt = −90°
+  outside.values[1] -= 0.6 * 30.0;  // 0.6 steps beyond the first row: no grid start within half a step
+  const std::vector<Point> off{outside};
+  EXPECT_DOUBLE_EQ(*test_coverage(starts, off), 0.0);
+  Point midway = grid[0];
+  midway.values[0] += 12.5;  // half way to the next column of x: exactly half a step from two grid starts
+  const std::vector<Point> mid{midway};
+  EXPECT_DOUBLE_EQ(*test_coverage(starts, mid), 0.02);
+  // The cab's angle to the trailer counts, not the cab's angle twice.
+  Point turned = grid[0];
+  turned.values[2] += std::numbers::pi / 4;
+  turned.values[3] += std::numbers::pi / 4;
+  EXPECT_DOUBLE_EQ(starts.distance(grid[0], turned), 1.0);
+}

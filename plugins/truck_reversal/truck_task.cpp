@@ -205,12 +205,13 @@ class TruckTask final : public Task, public Starts {
   }
   Point offspring_point(std::span<const Point> /*survivors*/, Rng& rng) const override { return initial_point(rng); }
   std::vector<Point> test_points() const override { return s_.starts == StartMode::Koza ? koza_cases() : test_grid(); }
-  // In steps of the test grid: x / 25 m, y / 30 m, θt / 45°, θc / 45°.
+  // In steps of the test grid: x / 25 m, y / 30 m, θt / 45°, and the cab's angle to the trailer / 45° (0 for every
+  // start the task draws: the cab in line).
   double distance(const Point& a, const Point& b) const override {
     const double dx = (a.values.at(0) - b.values.at(0)) / 25.0;
     const double dy = (a.values.at(1) - b.values.at(1)) / 30.0;
     const double dt = (a.values.at(2) - b.values.at(2)) / (kPi / 4);
-    const double dc = (a.values.at(3) - b.values.at(3)) / (kPi / 4);
+    const double dc = ((a.values.at(3) - a.values.at(2)) - (b.values.at(3) - b.values.at(2))) / (kPi / 4);
     return std::sqrt(dx * dx + dy * dy + dt * dt + dc * dc);
   }
   // Half a grid step: a test start is covered when a training start lies nearer to it than to its neighbours.
