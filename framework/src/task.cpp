@@ -170,22 +170,30 @@ std::vector<Outcome> run_together(const Task& task, std::span<const PolicyEpisod
   }
   ActionBatch all(space, batch->lanes());
   const bool discrete = space.is_discrete();
+  // The members with a running lane. A lane that has ended never runs again (EpisodeBatch::active), so a policy whose
+  // episodes have all ended leaves the list and is asked nothing more, as in a batch of its own; the others keep their
+  // order.
+  std::vector<Member*> running;
+  running.reserve(members.size());
+  for (auto& m : members) running.push_back(&m);
+  auto ended = [&](const Member* m, std::span<const std::uint8_t> active) {
+    const auto mine = active.subspan(static_cast<std::size_t>(m->first), static_cast<std::size_t>(m->lanes));
+    return std::none_of(mine.begin(), mine.end(), [](std::uint8_t a) { return a != 0; });
+  };
   while (batch->any_active()) {
     const Observations& obs = batch->observations();
     const auto active = batch->active();
+    std::erase_if(running, [&](const Member* m) { return ended(m, active); });
     const auto trial = batch->new_trial();
-    for (auto& m : members) {
-      const auto f = static_cast<std::size_t>(m.first), n = static_cast<std::size_t>(m.lanes);
-      const auto mine = active.subspan(f, n);
-      // A policy whose episodes have all ended is asked nothing more, as in a batch of its own.
-      if (std::none_of(mine.begin(), mine.end(), [](std::uint8_t a) { return a != 0; })) continue;
-      if (!trial.empty()) m.controller->flush(trial.subspan(f, n));
-      m.obs = obs.middleRows(m.first, m.lanes);
-      m.controller->act(m.obs, mine, m.actions);
+    for (Member* m : running) {
+      const auto f = static_cast<std::size_t>(m->first), n = static_cast<std::size_t>(m->lanes);
+      if (!trial.empty()) m->controller->flush(trial.subspan(f, n));
+      m->obs = obs.middleRows(m->first, m->lanes);
+      m->controller->act(m->obs, active.subspan(f, n), m->actions);
       if (discrete)
-        std::copy(m.actions.index.begin(), m.actions.index.end(), all.index.begin() + m.first);
+        std::copy(m->actions.index.begin(), m->actions.index.end(), all.index.begin() + m->first);
       else
-        all.values.middleRows(m.first, m.lanes) = m.actions.values;
+        all.values.middleRows(m->first, m->lanes) = m->actions.values;
     }
     batch->step(all);
   }

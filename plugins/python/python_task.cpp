@@ -535,6 +535,7 @@ class PyTask final : public Task, public Starts {
 
   bool has_goal() const override { return factory_->shape().threshold.has_value(); }
   // Gymnasium's "solved": the mean return over the test seeds reaches the threshold.
+  bool goal_is_success_point() const override { return false; }
   bool solves(const Policy& policy) const override {
     const auto& threshold = factory_->shape().threshold;
     return threshold.has_value() && s_.test_seeds > 0 && test_mean_return(policy) >= *threshold;

@@ -1,1 +1,1 @@
-neuroevo_add_builtin(neuroevo_task_double_pole SOURCES double_pole.cpp REGISTER neuroevo::double_pole::register_double_pole)
+neuroevo_add_builtin(neuroevo_task_double_pole SOURCES double_pole.cpp glibc_sincos.cpp REGISTER neuroevo::double_pole::register_double_pole)

@@ -287,6 +287,7 @@ class DoublePoleNvTask final : public Task, public Starts {
   bool solves(const Policy& policy) const override {
     return long_test(policy) && generalization(policy) >= s_.required;
   }
+  bool goal_is_success_point() const override { return false; }
   TaskReport report(const Policy& champion) const override {
     TaskReport r;
     const bool long_ok = long_test(champion);

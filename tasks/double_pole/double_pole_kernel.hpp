@@ -4,14 +4,15 @@
 // lockstep episode batch. Both instantiations perform the same IEEE operations per lane in the same order, so they
 // agree bit for bit (tests/test_neat.cpp checks it).
 //
-// sin and cos are glibc's (std::sin, std::cos: what the pole always used, so that every result stays as it was), taken
-// lane by lane on the vector path; everything else runs across the lanes. The constant products of the equations
+// sin and cos are glibc's bits (std::sin, std::cos: what the pole always used, so that every result stays as it was);
+// the vector path computes them across the lanes with glibc's own algorithm (double_pole/glibc_sincos.hpp). The constant products of the equations
 // (m·l, 0.75·m, h/2, h/6) are folded once per batch: each is the same correctly rounded product the equations
 // computed before, so folding them changes no bit.
 #include <cmath>
 #include <cstdint>
 
 #include "double_pole/double_pole.hpp"
+#include "double_pole/glibc_sincos.hpp"
 #include "neuroevo/simd.hpp"
 
 namespace neuroevo::double_pole::kernel {
@@ -63,16 +64,38 @@ struct Coefficients {
 using Live = std::uint32_t;
 inline constexpr Live kAllLanes = ~Live{0};
 
-// sin and cos of every live lane, glibc's (0 in the others).
+// sin and cos of every live lane, glibc's bits. The scalar path calls std::sin and std::cos. The vector path runs
+// glibc's own algorithm across the lanes (double_pole/glibc_sincos.hpp) where it reproduces libm on this machine, and
+// calls std::sin and std::cos lane by lane for the arguments that algorithm branch does not cover (|x| ≥ 0.85546875,
+// NaN) and on machines where it does not reproduce libm.
 inline void sin_cos(double a, double& s, double& c, Live /*live*/ = kAllLanes) {
   s = std::sin(a);
   c = std::cos(a);
 }
-inline void sin_cos(const simd::Batch& a, simd::Batch& s, simd::Batch& c, Live live = kAllLanes) {
+inline void sin_cos_lanes(const simd::Batch& a, simd::Batch& s, simd::Batch& c, Live live) {
   alignas(simd::Batch::arch_type::alignment()) double v[simd::kWidth], sv[simd::kWidth] = {}, cv[simd::kWidth] = {};
   a.store_aligned(v);
   for (std::size_t k = 0; k < simd::kWidth; ++k)
     if (((live >> k) & 1U) != 0) sin_cos(v[k], sv[k], cv[k]);
+  s = simd::Batch::load_aligned(sv);
+  c = simd::Batch::load_aligned(cv);
+}
+inline void sin_cos(const simd::Batch& a, simd::Batch& s, simd::Batch& c, Live live = kAllLanes) {
+  static const bool replica = glibc::matches_libm();
+  if (!replica) {
+    sin_cos_lanes(a, s, c, live);
+    return;
+  }
+  const simd::Mask covered = simd::abs(a) < simd::Batch(glibc::kTableBelow);  // false for NaN
+  glibc::replica(simd::select(covered, a, simd::Batch(0.0)), s, c);
+  if (xsimd::all(covered)) return;
+  // A lane beyond the table's branch (or a lane the caller does not read, holding anything): libm for those.
+  alignas(simd::Batch::arch_type::alignment()) double v[simd::kWidth], sv[simd::kWidth], cv[simd::kWidth];
+  a.store_aligned(v);
+  s.store_aligned(sv);
+  c.store_aligned(cv);
+  for (std::size_t k = 0; k < simd::kWidth; ++k)
+    if (((live >> k) & 1U) != 0 && !(simd::abs(v[k]) < glibc::kTableBelow)) sin_cos(v[k], sv[k], cv[k]);
   s = simd::Batch::load_aligned(sv);
   c = simd::Batch::load_aligned(cv);
 }

@@ -318,8 +318,25 @@ class SingleRun {
   // points; a champion that solves it without that point being in the sample, or that passes a task's goal test of its
   // own (Task::solves), is caught here, once per generation (diagnostic episodes, not counted in `episodes`).
   void check_solution() {
-    if (!evaluator_.counts().evaluations_to_solve && task_->has_goal() && task_->solves(algorithm_->champion()))
+    if (!evaluator_.counts().evaluations_to_solve && task_->has_goal() && champion_solves())
       evaluator_.record_solution();
+  }
+
+  // Task::solves for the champion. When the goal is the success point's episode, the evaluator's outcome for the
+  // champion's id on that point is taken if it holds one (a training point usually is the success point): the same
+  // outcome a replay would give, without the replay (for the Markov double pole the solving champion's replay was
+  // 100 000 decisions, a fifth of a run).
+  bool champion_solves() const {
+    const Policy& champion = algorithm_->champion();
+    if (!task_->goal_is_success_point()) return task_->solves(champion);
+    const Point start = *task_->success_point();
+    const Policy* p = &champion;
+    const auto id = algorithm_->champion_id();
+    return evaluator_
+        .judge(std::span<const Policy* const>(&p, 1), std::span<const Point>(&start, 1),
+               id ? std::span<const std::uint64_t>(&*id, 1) : std::span<const std::uint64_t>())
+        .front()
+        .solved;
   }
 
   // pictures.json: the pictures the task declares, each with its script's path (beside the plug-in's file; for a
@@ -541,7 +558,7 @@ class SingleRun {
                         {"wall_seconds", wall},
                         {"champion_fitness", algorithm_->champion_fitness()}};
     if (task_->has_goal()) {
-      s["solved"] = task_->solves(champion);
+      s["solved"] = champion_solves();
       s["evaluations_to_solve"] =
           c.evaluations_to_solve ? nlohmann::json(*c.evaluations_to_solve) : nlohmann::json(nullptr);
     }

@@ -18,7 +18,10 @@
 // 4: Evaluator gains an episode backend (the host's MPI distribution) and simulate().
 // 5: map-valued parameters (ParamType::Map, GivenValue::structured); Algorithm::artifacts() replaces
 //    write_artifacts (the runner writes the files).
-#define NEUROEVO_PLUGIN_ABI_VERSION 6u
+// 6: episode tasks (neuroevo/episode.hpp), Task::observation_bounds, Starts::point_names/coverage_radius/spread,
+//    Task::pictures.
+// 7: Task::goal_is_success_point.
+#define NEUROEVO_PLUGIN_ABI_VERSION 7u
 
 #define NEUROEVO_PLUGIN(fn)                                                                                 \
   extern "C" __attribute__((visibility("default"))) std::uint32_t neuroevo_plugin_abi_version() {           \

@@ -102,6 +102,15 @@ inline Batch neg(const Batch& x) {
   return from_bits(to_bits(x) ^ Bits(1ULL << 63));
 }
 
+// The magnitude of a with the sign of x (IEEE copysign), exact.
+inline double copy_sign(double a, double x) {
+  return std::copysign(a, x);
+}
+inline Batch copy_sign(const Batch& a, const Batch& x) {
+  const Bits sign(1ULL << 63);
+  return from_bits((to_bits(a) & ~sign) | (to_bits(x) & sign));
+}
+
 // |x|, exact.
 inline double abs(double x) {
   return std::bit_cast<double>(std::bit_cast<std::uint64_t>(x) & ~(1ULL << 63));
@@ -150,6 +159,12 @@ MaskOf<V> is_finite(const V& x) {
 // Shifts of bit patterns by 52 (the width of a double's mantissa field), and the few others the kernels need. The batch
 // form shifts by a vector of counts: GCC 12's immediate-count AVX-512 shift intrinsics trip -Wuninitialized inside its
 // own headers (GCC PR 105593).
+inline std::uint64_t shift_left_2(std::uint64_t b) {
+  return b << 2;
+}
+inline Bits shift_left_2(const Bits& b) {
+  return b << Bits(2);
+}
 inline std::uint64_t shift_left_52(std::uint64_t b) {
   return b << 52;
 }

@@ -195,6 +195,10 @@ class Task {
   // A task whose goal is a test of its own overrides both; its episodes are diagnostics, never evaluations.
   virtual bool has_goal() const { return success_point().has_value(); }
   virtual bool solves(const Policy& policy) const;
+  // Whether solves() is the default test, the success point's episode (true when there is a success point). The runner
+  // then takes the outcome its evaluator already holds for the champion on that point instead of replaying the
+  // episode. A task that overrides solves() overrides this to return false (or its inner task's answer).
+  virtual bool goal_is_success_point() const { return success_point().has_value(); }
   virtual TaskReport report(const Policy& /*champion*/) const { return {}; }
   virtual std::vector<Picture> pictures() const { return {}; }
 };

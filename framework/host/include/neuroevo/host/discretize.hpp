@@ -28,6 +28,7 @@ class DiscretizedTask final : public Task {
   std::optional<Point> success_point() const override { return inner_->success_point(); }
   bool has_goal() const override { return inner_->has_goal(); }
   bool solves(const Policy& policy) const override;  // the inner task's test, the policy acting through the levels
+  bool goal_is_success_point() const override { return inner_->goal_is_success_point(); }
   // The inner task's report of the champion acting through the levels.
   TaskReport report(const Policy& champion) const override;
 
