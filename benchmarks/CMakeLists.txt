@@ -23,3 +23,7 @@ target_include_directories(bench_plugins PRIVATE ${PROJECT_SOURCE_DIR}/plugins/t
 target_compile_definitions(bench_plugins PRIVATE NEUROEVO_PLUGIN_DIR="${CMAKE_BINARY_DIR}/plugins")
 add_dependencies(bench_plugins truck_reversal pinball)
 neuroevo_link_builtins(bench_plugins)
+
+add_executable(bench_double_pole bench_double_pole.cpp)
+target_link_libraries(bench_double_pole PRIVATE neuroevo::framework benchmark::benchmark neuroevo_warnings)
+neuroevo_link_builtins(bench_double_pole)

@@ -1,8 +1,9 @@
 #include "neat/neat_policy.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
-#include <cstring>
 #include <vector>
 
 #include "neuroevo/errors.hpp"
@@ -102,8 +103,12 @@ class NeatController final : public Controller {
     }
   }
   double out(std::size_t k, std::size_t lane) const { return output_[k * state_.padded + lane]; }
+  // Bit for bit, stopping at the first difference (inline: most decisions differ in their first input).
   static bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
-    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+    if (a.size() != b.size()) return false;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      if (std::bit_cast<std::uint64_t>(a[i]) != std::bit_cast<std::uint64_t>(b[i])) return false;
+    return true;
   }
 
   const Network& net_;
