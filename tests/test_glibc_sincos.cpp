@@ -81,7 +81,13 @@ TEST(GlibcSinCos, VectorReplicaEqualsLibmOnMillionsOfArguments) {
 
 // The pole's sin_cos takes libm lane by lane for the arguments outside the table's branch, and reads only live lanes.
 TEST(GlibcSinCos, ThePolesSinCosHandsArgumentsBeyondTheBranchToLibm) {
-  const double beyond[] = {0.85546875, -0.9, 1.0, 3.0, -100.0, 1e300, std::numeric_limits<double>::infinity(),
+  const double beyond[] = {0.85546875,
+                           -0.9,
+                           1.0,
+                           3.0,
+                           -100.0,
+                           1e300,
+                           std::numeric_limits<double>::infinity(),
                            std::numeric_limits<double>::quiet_NaN()};
   alignas(64) double in[kWidth], s[kWidth], c[kWidth];
   for (const double b : beyond) {

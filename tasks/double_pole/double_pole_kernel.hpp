@@ -5,9 +5,9 @@
 // agree bit for bit (tests/test_neat.cpp checks it).
 //
 // sin and cos are glibc's bits (std::sin, std::cos: what the pole always used, so that every result stays as it was);
-// the vector path computes them across the lanes with glibc's own algorithm (double_pole/glibc_sincos.hpp). The constant products of the equations
-// (m·l, 0.75·m, h/2, h/6) are folded once per batch: each is the same correctly rounded product the equations
-// computed before, so folding them changes no bit.
+// the vector path computes them across the lanes with glibc's own algorithm (double_pole/glibc_sincos.hpp). The
+// constant products of the equations (m·l, 0.75·m, h/2, h/6) are folded once per batch: each is the same correctly
+// rounded product the equations computed before, so folding them changes no bit.
 #include <cmath>
 #include <cstdint>
 

@@ -186,8 +186,9 @@ template <class V>
     return V::load_aligned(x);
   }
 }
-// The table entry at index + offset of every lane (a gather instruction where the target has one, its masked form because GCC 12 warns falsely inside the plain one; xsimd 8.1's
-// gather on AVX-512BW takes a generic lane-by-lane path).
+// The table entry at index + offset of every lane (a gather instruction where the target has one, its masked form
+// because GCC 12 warns falsely inside the plain one; xsimd 8.1's gather on AVX-512BW takes a generic lane-by-lane
+// path).
 template <class V>
 [[gnu::always_inline]] inline V table(std::size_t offset, const simd::BitsOf<V>& index) {
   if constexpr (std::is_same_v<V, double>) {
