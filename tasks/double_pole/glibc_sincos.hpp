@@ -10,9 +10,9 @@
 //   sin: |x| < 2^-26 → x;  |x| < 0.126 → TAYLOR_SIN;  else do_sin (the table of sin/cos at i/128 and a polynomial);
 //   cos: |x| < 2^-27 → 1;  else do_cos.
 // The sequence of roundings and the places where GCC fused a multiply and an add were read off the disassembly of
-// Debian 12's libm.so.6 (glibc 2.36-9+deb12u14), and every fusion is an explicit xsimd::fma here (the rest of the
-// code is built with -ffp-contract=off, so nothing else is fused). Other arguments (|x| ≥ 0.85546875, ±inf, NaN)
-// go to std::sin and std::cos lane by lane, as before.
+// Debian 12's libm.so.6 (glibc 2.36-9+deb12u14), and every fusion is an explicit fused multiply-add here (the rest of
+// the code is built with -ffp-contract=off, so nothing else is fused). Other arguments (|x| ≥ 0.85546875, ±inf, NaN) go
+// to std::sin and std::cos lane by lane, as before.
 //
 // Because "the same bits as glibc" depends on the glibc at hand, `matches_libm()` checks the replica against
 // std::sin and std::cos on a fixed sample of 7 836 arguments (every branch, every table entry and both sides of
