@@ -6,13 +6,11 @@
 
 namespace neuroevo::double_pole::glibc {
 
-namespace {
-
 // Arguments that reach every branch of the replica and both sides of every threshold: per table entry i, 16 points
 // across [i/128 − 1/256, i/128 + 1/256] (the arguments that use entry i) and the two rounding boundaries (i ± ½)/128
 // ± 1 ulp; the thresholds 2^-27, 2^-26, 0.126 and 0.85546875 ± 4 ulp; a geometric sweep of the Taylor branch; ±0 and
 // the smallest normal and subnormal; each with both signs.
-std::vector<double> sample() {
+std::vector<double> check_arguments() {
   std::vector<double> xs;
   auto around = [&](double x, int ulps) {
     double lo = x, hi = x;
@@ -38,15 +36,9 @@ std::vector<double> sample() {
   return xs;
 }
 
-}  // namespace
-
-std::vector<double> check_arguments() {
-  return sample();
-}
-
 bool matches_libm() {
   static const bool ok = [] {
-    const std::vector<double> xs = sample();
+    const std::vector<double> xs = check_arguments();
     alignas(simd::Batch::arch_type::alignment()) double in[simd::kWidth], s[simd::kWidth], c[simd::kWidth];
     for (std::size_t at = 0; at < xs.size(); at += simd::kWidth) {
       for (std::size_t k = 0; k < simd::kWidth; ++k) in[k] = xs[std::min(at + k, xs.size() - 1)];
