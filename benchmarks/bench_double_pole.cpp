@@ -73,6 +73,26 @@ void BM_PoleDecideRegister(benchmark::State& state) {
 }
 BENCHMARK(BM_PoleDecideRegister);
 
+// The same decision in the narrower registers a chunk of 2 or 4 running lanes takes (simd::Batch2, simd::Batch4):
+// cheaper than the widest register for so few lanes. Items are lane-decisions.
+template <class B>
+void BM_PoleDecideNarrow(benchmark::State& state) {
+  const kernel::Coefficients k{neuroevo::double_pole::Physics{}};
+  alignas(64) double v[B::size];
+  for (std::size_t q = 0; q < B::size; ++q) v[q] = 0.001 + 0.007 * static_cast<double>(q);
+  const B zero(0.0);
+  const kernel::StateV<B> start{B(0.1), zero, B::load_aligned(v), zero, zero, zero};
+  kernel::StateV<B> x = start;
+  for (auto _ : state) {
+    x = kernel::decide(k, x, B(0.5) + B(0.1) * x.th1);
+    if (neuroevo::simd::any(kernel::failed(x))) x = start;
+  }
+  benchmark::DoNotOptimize(x);
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * B::size));
+}
+BENCHMARK(BM_PoleDecideNarrow<neuroevo::simd::Batch2>)->Name("BM_PoleDecideNarrow/2");
+BENCHMARK(BM_PoleDecideNarrow<neuroevo::simd::Batch4>)->Name("BM_PoleDecideNarrow/4");
+
 }  // namespace
 
 BENCHMARK_MAIN();

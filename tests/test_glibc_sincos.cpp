@@ -18,17 +18,19 @@ using neuroevo::simd::kWidth;
 using neuroevo::simd::to_bits;
 namespace glibc = neuroevo::double_pole::glibc;
 
-// Counts the arguments of xs whose vector replica differs from std::sin or std::cos in any bit.
+// Counts the arguments of xs whose replica in registers of type B differs from std::sin or std::cos in any bit.
+template <class B = Batch>
 std::size_t vector_mismatches(const std::vector<double>& xs) {
+  constexpr std::size_t w = B::size;
   std::size_t bad = 0;
-  alignas(64) double in[kWidth], s[kWidth], c[kWidth];
-  for (std::size_t at = 0; at + kWidth <= xs.size(); at += kWidth) {
-    for (std::size_t k = 0; k < kWidth; ++k) in[k] = xs[at + k];
-    Batch sb, cb;
-    glibc::replica(Batch::load_aligned(in), sb, cb);
+  alignas(64) double in[w], s[w], c[w];
+  for (std::size_t at = 0; at + w <= xs.size(); at += w) {
+    for (std::size_t k = 0; k < w; ++k) in[k] = xs[at + k];
+    B sb, cb;
+    glibc::replica(B::load_aligned(in), sb, cb);
     sb.store_aligned(s);
     cb.store_aligned(c);
-    for (std::size_t k = 0; k < kWidth; ++k)
+    for (std::size_t k = 0; k < w; ++k)
       bad += static_cast<std::size_t>(to_bits(s[k]) != to_bits(std::sin(in[k])) ||
                                       to_bits(c[k]) != to_bits(std::cos(in[k])));
   }
@@ -77,6 +79,10 @@ TEST(GlibcSinCos, VectorReplicaEqualsLibmOnMillionsOfArguments) {
     xs[i] = x;
   }
   EXPECT_EQ(vector_mismatches(xs), 0U);
+  // The narrower registers a chunk of a few lanes takes (simd::Batch2, simd::Batch4), on a tenth of them.
+  xs.resize(kCount / 10);
+  EXPECT_EQ(vector_mismatches<neuroevo::simd::Batch2>(xs), 0U);
+  EXPECT_EQ(vector_mismatches<neuroevo::simd::Batch4>(xs), 0U);
 }
 
 // The pole's sin_cos takes libm lane by lane for the arguments outside the table's branch, and reads only live lanes.

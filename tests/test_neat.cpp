@@ -6,12 +6,14 @@
 #include <bit>
 #include <cmath>
 #include <numeric>
+#include <set>
 
 #include "double_pole/double_pole.hpp"
 #include "neat/neat.hpp"
 #include "neuroevo/errors.hpp"
 #include "neuroevo/random.hpp"
 #include "neuroevo/registry.hpp"
+#include "neuroevo/simd.hpp"
 #include "support/registry.hpp"
 
 using namespace neuroevo;
@@ -205,7 +207,9 @@ TEST(DoublePole, ScalarKernelEqualsTheWrittenOutEquationsBitForBit) {
 TEST(DoublePole, VectorLanesEqualTheScalarReferenceBitForBit) {
   // 21 lanes (full registers and a partial one at any width) from random states, random outputs (some outside
   // [0, 1], which the task clamps): after every decision each running lane's state is the scalar decide() bit for
-  // bit. Lanes fail at different decisions, so the running ones are gathered from scattered positions.
+  // bit. Lanes fail at different decisions, so the running ones are gathered from scattered positions, and the last
+  // chunk of the running lanes takes each register the step picks by its size: the scalar kernel for 1, simd::Batch2
+  // for 2, simd::Batch4 for 3 or 4, the widest for more.
   using namespace neuroevo::double_pole;
   for (const char* name : {"double_pole", "double_pole_nv"}) {
     const auto task = make_task(name, {{"max_steps", {"400", "t"}}});
@@ -221,8 +225,11 @@ TEST(DoublePole, VectorLanesEqualTheScalarReferenceBitForBit) {
     ActionBatch actions(task->action_space(), static_cast<int>(starts.size()));
     std::array<double, 6> info{};
     int compared = 0, decisions = 0;
+    std::set<std::size_t> chunks;  // sizes of the last chunk of running lanes
     while (batch->any_active()) {
       std::vector<std::uint8_t> was(batch->active().begin(), batch->active().end());
+      const auto running = static_cast<std::size_t>(std::count(was.begin(), was.end(), std::uint8_t{1}));
+      chunks.insert(running % simd::kWidth == 0 ? simd::kWidth : running % simd::kWidth);
       for (std::size_t i = 0; i < starts.size(); ++i)
         actions.values(static_cast<Eigen::Index>(i), 0) = rng.uniform(-0.2, 1.2);
       batch->step(actions);
@@ -240,6 +247,9 @@ TEST(DoublePole, VectorLanesEqualTheScalarReferenceBitForBit) {
     }
     EXPECT_GT(compared, 21 * 5) << name;
     EXPECT_GT(decisions, 10) << name;
+    EXPECT_TRUE(chunks.count(1) && chunks.count(2) && (chunks.count(3) || chunks.count(4)) &&
+                (simd::kWidth <= 4 || chunks.count(5) || chunks.count(6) || chunks.count(7) || chunks.count(8)))
+        << name << ": not every register width ran";
   }
 }
 

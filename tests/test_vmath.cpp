@@ -121,6 +121,38 @@ TEST(Vmath, EveryVectorLaneEqualsTheScalarFunctionBitForBit) {
   }
 }
 
+// The scalar exp takes a shorter form on [−708, 709] (vmath.hpp); it must give the general form's bits everywhere:
+// random arguments over the whole domain and near 0, a few ulps around both ends of the short form's range and
+// around every point where the reduction's k changes near its ends (x = (m + ½) ln 2), and the special values.
+TEST(Vmath, ScalarExpShortFormGivesTheGeneralFormsBits) {
+  auto same = [](double x) {
+    return std::bit_cast<std::uint64_t>(vm::exp(x)) == std::bit_cast<std::uint64_t>(vm::detail::exp_any(x));
+  };
+  Rng rng(12);
+  long checked = 0;
+  for (int i = 0; i < 1000000; ++i) {
+    for (const double x : {rng.uniform(-750.0, 712.0), rng.uniform(-3.0, 3.0), rng.uniform(-30.0, 30.0)}) {
+      ASSERT_TRUE(same(x)) << x;
+      ++checked;
+    }
+  }
+  std::vector<double> edges = {-708.0, 709.0, 0.0, -0.0};
+  for (int m = -1024; m <= -1015; ++m) edges.push_back((m + 0.5) * 0.6931471805599453);
+  for (int m = 1015; m <= 1024; ++m) edges.push_back((m + 0.5) * 0.6931471805599453);
+  for (const double e : edges) {
+    double lo = e, hi = e;
+    for (int u = 0; u < 64; ++u, lo = std::nextafter(lo, -1e9), hi = std::nextafter(hi, 1e9)) {
+      ASSERT_TRUE(same(lo)) << lo;
+      ASSERT_TRUE(same(hi)) << hi;
+      checked += 2;
+    }
+  }
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  for (const double x : {inf, -inf, std::numeric_limits<double>::quiet_NaN(), 1e-310, -1e-310, 745.0, -746.0})
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(vm::exp(x)), std::bit_cast<std::uint64_t>(vm::detail::exp_any(x))) << x;
+  EXPECT_GT(checked, 3000000);
+}
+
 TEST(Vmath, DomainsAndSpecialValues) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   EXPECT_EQ(vm::sin(0.0), 0.0);

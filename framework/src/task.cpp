@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -146,6 +147,31 @@ std::vector<Outcome> play_batch(const Policy& policy, EpisodeBatch& batch, const
   return outcomes;
 }
 
+namespace {
+// Rows [first, first + n) of `from` into `to` (n × from.cols(), sized once): one contiguous run per column of the
+// column-major arrays, which is most of a decision's bookkeeping for a policy of one lane when done as a block copy.
+void copy_rows(const Observations& from, Eigen::Index first, Eigen::Index n, Observations& to) {
+  if (to.rows() != n || to.cols() != from.cols()) to.resize(n, from.cols());
+  if (n == 1) {  // one value per column: a strided loop, not a library call per column
+    for (Eigen::Index j = 0; j < from.cols(); ++j) to.data()[j] = from.data()[j * from.rows() + first];
+    return;
+  }
+  for (Eigen::Index j = 0; j < from.cols(); ++j)
+    std::copy_n(from.data() + j * from.rows() + first, n, to.data() + j * n);
+}
+// `from` (n × cols) into rows [first, first + n) of `to`.
+void copy_rows_into(const Observations& from, Eigen::Index first, Observations& to) {
+  const Eigen::Index n = from.rows();
+  if (from.cols() != to.cols() || first + n > to.rows())
+    throw std::logic_error("a controller's actions do not have its lanes × the action space's size");
+  if (n == 1) {
+    for (Eigen::Index j = 0; j < from.cols(); ++j) to.data()[j * to.rows() + first] = from.data()[j];
+    return;
+  }
+  for (Eigen::Index j = 0; j < from.cols(); ++j) std::copy_n(from.data() + j * n, n, to.data() + j * to.rows() + first);
+}
+}  // namespace
+
 std::vector<Outcome> run_together(const Task& task, std::span<const PolicyEpisodes> groups) {
   std::vector<Point> points;
   for (const auto& g : groups) points.insert(points.end(), g.points.begin(), g.points.end());
@@ -172,7 +198,7 @@ std::vector<Outcome> run_together(const Task& task, std::span<const PolicyEpisod
   const bool discrete = space.is_discrete();
   // The members with a running lane. A lane that has ended never runs again (EpisodeBatch::active), so a policy whose
   // episodes have all ended leaves the list and is asked nothing more, as in a batch of its own; the others keep their
-  // order.
+  // order. Every lane belongs to a member, so the batch has a running lane exactly while the list is not empty.
   std::vector<Member*> running;
   running.reserve(members.size());
   for (auto& m : members) running.push_back(&m);
@@ -180,20 +206,21 @@ std::vector<Outcome> run_together(const Task& task, std::span<const PolicyEpisod
     const auto mine = active.subspan(static_cast<std::size_t>(m->first), static_cast<std::size_t>(m->lanes));
     return std::none_of(mine.begin(), mine.end(), [](std::uint8_t a) { return a != 0; });
   };
-  while (batch->any_active()) {
-    const Observations& obs = batch->observations();
+  while (true) {
     const auto active = batch->active();
     std::erase_if(running, [&](const Member* m) { return ended(m, active); });
+    if (running.empty()) break;
+    const Observations& obs = batch->observations();
     const auto trial = batch->new_trial();
     for (Member* m : running) {
       const auto f = static_cast<std::size_t>(m->first), n = static_cast<std::size_t>(m->lanes);
       if (!trial.empty()) m->controller->flush(trial.subspan(f, n));
-      m->obs = obs.middleRows(m->first, m->lanes);
+      copy_rows(obs, m->first, m->lanes, m->obs);
       m->controller->act(m->obs, active.subspan(f, n), m->actions);
       if (discrete)
         std::copy(m->actions.index.begin(), m->actions.index.end(), all.index.begin() + m->first);
       else
-        all.values.middleRows(m->first, m->lanes) = m->actions.values;
+        copy_rows_into(m->actions.values, m->first, all.values);
     }
     batch->step(all);
   }

@@ -57,8 +57,8 @@ double gruau_fitness(int balanced, double jiggle) {
 constexpr std::size_t kJiggleWindow = 100;
 
 // The lanes' states are kept structure-of-arrays (one column per quantity, padded to whole vector registers), and a
-// decision runs the kernel across simd::kWidth lanes at a time; a register holding a single running lane takes the
-// scalar kernel (the same bits either way). Finished lanes keep their last state.
+// decision runs the kernel across simd::kWidth lanes at a time; a chunk of a few running lanes takes a narrower
+// register, a single one the scalar kernel (the same bits either way). Finished lanes keep their last state.
 class PoleBatch final : public EpisodeBatch {
  public:
   PoleBatch(const Physics& p, bool velocities, Scoring scoring, int max_steps, std::span<const Point> points)
@@ -90,28 +90,19 @@ class PoleBatch final : public EpisodeBatch {
     const Observations& outputs = actions.values;
     for (const std::size_t i : running_) output_[i] = std::clamp(outputs(static_cast<Eigen::Index>(i), 0), 0.0, 1.0);
     // The running lanes, simd::kWidth at a time wherever they sit (gathered into one register: the kernel's lanes do
-    // not interact); a single one runs the scalar kernel.
+    // not interact). A chunk of a few lanes takes the narrowest register that holds it, a single one the scalar kernel.
     for (std::size_t r = 0; r < running_.size(); r += simd::kWidth) {
       const std::size_t n = std::min(simd::kWidth, running_.size() - r);
       if (n == 1) {
         const std::size_t one = running_[r];
         store(one, kernel::decide(k_, load<double>(one), output_[one]));
-        continue;
+      } else if (n <= simd::Batch2::size) {
+        decide_chunk<simd::Batch2>(r, n);
+      } else if (n <= simd::Batch4::size) {
+        decide_chunk<simd::Batch4>(r, n);
+      } else {
+        decide_chunk<simd::Batch>(r, n);
       }
-      alignas(simd::Batch::arch_type::alignment()) double lanes[7][simd::kWidth] = {};
-      for (std::size_t q = 0; q < n; ++q) {
-        for (std::size_t j = 0; j < 6; ++j) lanes[j][q] = column(j)[running_[r + q]];
-        lanes[6][q] = output_[running_[r + q]];
-      }
-      const kernel::StateV<simd::Batch> x{simd::Batch::load_aligned(lanes[0]), simd::Batch::load_aligned(lanes[1]),
-                                          simd::Batch::load_aligned(lanes[2]), simd::Batch::load_aligned(lanes[3]),
-                                          simd::Batch::load_aligned(lanes[4]), simd::Batch::load_aligned(lanes[5])};
-      const kernel::Live live = (kernel::Live{1} << n) - 1;
-      const auto next = kernel::decide(k_, x, simd::Batch::load_aligned(lanes[6]), live);
-      const simd::Batch* parts[6] = {&next.x, &next.dx, &next.th1, &next.dth1, &next.th2, &next.dth2};
-      for (std::size_t j = 0; j < 6; ++j) parts[j]->store_aligned(lanes[j]);
-      for (std::size_t q = 0; q < n; ++q)
-        for (std::size_t j = 0; j < 6; ++j) column(j)[running_[r + q]] = lanes[j][q];
     }
     for (const std::size_t i : running_) {
       observe(i);
@@ -145,6 +136,23 @@ class PoleBatch final : public EpisodeBatch {
   }
 
  private:
+  // One decision of the n running lanes from running_[r] on, gathered into one register of type B.
+  template <class B>
+  void decide_chunk(std::size_t r, std::size_t n) {
+    alignas(B::arch_type::alignment()) double lanes[7][B::size] = {};
+    for (std::size_t q = 0; q < n; ++q) {
+      for (std::size_t j = 0; j < 6; ++j) lanes[j][q] = column(j)[running_[r + q]];
+      lanes[6][q] = output_[running_[r + q]];
+    }
+    const kernel::StateV<B> x{B::load_aligned(lanes[0]), B::load_aligned(lanes[1]), B::load_aligned(lanes[2]),
+                              B::load_aligned(lanes[3]), B::load_aligned(lanes[4]), B::load_aligned(lanes[5])};
+    const kernel::Live live = (kernel::Live{1} << n) - 1;
+    const auto next = kernel::decide(k_, x, B::load_aligned(lanes[6]), live);
+    const B* parts[6] = {&next.x, &next.dx, &next.th1, &next.dth1, &next.th2, &next.dth2};
+    for (std::size_t j = 0; j < 6; ++j) parts[j]->store_aligned(lanes[j]);
+    for (std::size_t q = 0; q < n; ++q)
+      for (std::size_t j = 0; j < 6; ++j) column(j)[running_[r + q]] = lanes[j][q];
+  }
   double* column(std::size_t j) { return columns_.data() + j * padded_; }
   const double* column(std::size_t j) const { return columns_.data() + j * padded_; }
   // Lanes i … i + width_of<V> − 1 of the state columns.

@@ -72,32 +72,36 @@ inline void sin_cos(double a, double& s, double& c, Live /*live*/ = kAllLanes) {
   s = std::sin(a);
   c = std::cos(a);
 }
-inline void sin_cos_lanes(const simd::Batch& a, simd::Batch& s, simd::Batch& c, Live live) {
-  alignas(simd::Batch::arch_type::alignment()) double v[simd::kWidth], sv[simd::kWidth] = {}, cv[simd::kWidth] = {};
+template <class A>
+void sin_cos_lanes(const simd::BatchOf<A>& a, simd::BatchOf<A>& s, simd::BatchOf<A>& c, Live live) {
+  using B = simd::BatchOf<A>;
+  alignas(A::alignment()) double v[B::size], sv[B::size] = {}, cv[B::size] = {};
   a.store_aligned(v);
-  for (std::size_t k = 0; k < simd::kWidth; ++k)
+  for (std::size_t k = 0; k < B::size; ++k)
     if (((live >> k) & 1U) != 0) sin_cos(v[k], sv[k], cv[k]);
-  s = simd::Batch::load_aligned(sv);
-  c = simd::Batch::load_aligned(cv);
+  s = B::load_aligned(sv);
+  c = B::load_aligned(cv);
 }
-inline void sin_cos(const simd::Batch& a, simd::Batch& s, simd::Batch& c, Live live = kAllLanes) {
+template <class A>
+void sin_cos(const simd::BatchOf<A>& a, simd::BatchOf<A>& s, simd::BatchOf<A>& c, Live live = kAllLanes) {
+  using B = simd::BatchOf<A>;
   static const bool replica = glibc::matches_libm();
   if (!replica) {
     sin_cos_lanes(a, s, c, live);
     return;
   }
-  const simd::Mask covered = simd::abs(a) < simd::Batch(glibc::kTableBelow);  // false for NaN
-  glibc::replica(simd::select(covered, a, simd::Batch(0.0)), s, c);
+  const simd::MaskIn<A> covered = simd::abs(a) < B(glibc::kTableBelow);  // false for NaN
+  glibc::replica(simd::select(covered, a, B(0.0)), s, c);
   if (xsimd::all(covered)) return;
   // A lane beyond the table's branch (or a lane the caller does not read, holding anything): libm for those.
-  alignas(simd::Batch::arch_type::alignment()) double v[simd::kWidth], sv[simd::kWidth], cv[simd::kWidth];
+  alignas(A::alignment()) double v[B::size], sv[B::size], cv[B::size];
   a.store_aligned(v);
   s.store_aligned(sv);
   c.store_aligned(cv);
-  for (std::size_t k = 0; k < simd::kWidth; ++k)
+  for (std::size_t k = 0; k < B::size; ++k)
     if (((live >> k) & 1U) != 0 && !(simd::abs(v[k]) < glibc::kTableBelow)) sin_cos(v[k], sv[k], cv[k]);
-  s = simd::Batch::load_aligned(sv);
-  c = simd::Batch::load_aligned(cv);
+  s = B::load_aligned(sv);
+  c = B::load_aligned(cv);
 }
 
 // ds/dt under `force` (Wieland's equations with pole friction, as NEAT 1.2.1 writes them):

@@ -1,5 +1,6 @@
 #include "double_pole/glibc_sincos.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -36,23 +37,31 @@ std::vector<double> check_arguments() {
   return xs;
 }
 
+namespace {
+// The replica at the lane type V against std::sin and std::cos on every check argument.
+template <class V>
+bool matches_at() {
+  const std::vector<double> xs = check_arguments();
+  constexpr std::size_t w = V::size;
+  alignas(V::arch_type::alignment()) double in[w], s[w], c[w];
+  for (std::size_t at = 0; at < xs.size(); at += w) {
+    for (std::size_t k = 0; k < w; ++k) in[k] = xs[std::min(at + k, xs.size() - 1)];
+    V sb, cb;
+    replica(V::load_aligned(in), sb, cb);
+    sb.store_aligned(s);
+    cb.store_aligned(c);
+    for (std::size_t k = 0; k < w; ++k)
+      if (simd::to_bits(s[k]) != simd::to_bits(std::sin(in[k])) ||
+          simd::to_bits(c[k]) != simd::to_bits(std::cos(in[k])))
+        return false;
+  }
+  return true;
+}
+}  // namespace
+
+// Every register width the pole runs: the widest and the narrower ones of a chunk of a few lanes.
 bool matches_libm() {
-  static const bool ok = [] {
-    const std::vector<double> xs = check_arguments();
-    alignas(simd::Batch::arch_type::alignment()) double in[simd::kWidth], s[simd::kWidth], c[simd::kWidth];
-    for (std::size_t at = 0; at < xs.size(); at += simd::kWidth) {
-      for (std::size_t k = 0; k < simd::kWidth; ++k) in[k] = xs[std::min(at + k, xs.size() - 1)];
-      simd::Batch sb, cb;
-      replica(simd::Batch::load_aligned(in), sb, cb);
-      sb.store_aligned(s);
-      cb.store_aligned(c);
-      for (std::size_t k = 0; k < simd::kWidth; ++k)
-        if (simd::to_bits(s[k]) != simd::to_bits(std::sin(in[k])) ||
-            simd::to_bits(c[k]) != simd::to_bits(std::cos(in[k])))
-          return false;
-    }
-    return true;
-  }();
+  static const bool ok = matches_at<simd::Batch>() && matches_at<simd::Batch4>() && matches_at<simd::Batch2>();
   return ok;
 }
 

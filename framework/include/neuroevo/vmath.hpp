@@ -91,27 +91,56 @@ V pow2(const V& n) {
 
 }  // namespace detail
 
+namespace detail {
+
+inline constexpr double kExpInvLn2 = 1.44269504088896338700e+00;
+inline constexpr double kExpLn2Hi = 6.93147180369123816490e-01;
+inline constexpr double kExpLn2Lo = 1.90821492927058770002e-10;
+
+// exp(xc) = y·2^k: k = round(xc / ln 2), y = e^r on the reduced argument r (fdlibm's rational form).
 template <class V>
-V exp(const V& x) {
-  constexpr double kInvLn2 = 1.44269504088896338700e+00;
-  constexpr double kLn2Hi = 6.93147180369123816490e-01;
-  constexpr double kLn2Lo = 1.90821492927058770002e-10;
-  const V xc = simd::min(simd::max(x, V(-746.0)), V(710.0));  // keeps k in range; NaN stays NaN
-  const V k = simd::round_even(xc * V(kInvLn2));
-  const V hi = xc - k * V(kLn2Hi);
-  const V lo = k * V(kLn2Lo);
+V exp_reduced(const V& xc, V& k) {
+  k = simd::round_even(xc * V(kExpInvLn2));
+  const V hi = xc - k * V(kExpLn2Hi);
+  const V lo = k * V(kExpLn2Lo);
   const V r = hi - lo;
   const V t = r * r;
   const V c = r - t * (V(1.66666666666666019037e-01) +
                        t * (V(-2.77777777770155933842e-03) +
                             t * (V(6.61375632143793436117e-05) +
                                  t * (V(-1.65339022054652515390e-06) + t * V(4.13813679705723846039e-08)))));
-  const V y = V(1.0) - ((lo - (r * c) / (V(2.0) - c)) - hi);
+  return V(1.0) - ((lo - (r * c) / (V(2.0) - c)) - hi);
+}
+
+template <class V>
+V exp_any(const V& x) {
+  const V xc = simd::min(simd::max(x, V(-746.0)), V(710.0));  // keeps k in range; NaN stays NaN
+  V k;
+  const V y = exp_reduced(xc, k);
   // y·2^k in two factors so that each is a normal number (k from −1077 to 1024).
   const V k1 = simd::floor(k * V(0.5));
-  const V scaled = (y * detail::pow2(k1)) * detail::pow2(k - k1);
+  const V scaled = (y * pow2(k1)) * pow2(k - k1);
   const V inf(std::numeric_limits<double>::infinity());
   return select(x > V(709.782712893383973096), inf, select(x < V(-745.133219101941108420), V(0.0), scaled));
+}
+
+}  // namespace detail
+
+template <class V>
+V exp(const V& x) {
+  return detail::exp_any(x);
+}
+
+// One value, the same bits with less work where the work cannot change a bit: for x in [−708, 709] the clamp and the
+// range selections keep x and the scaled result, k lies in [−1021, 1023], and y ∈ [0.7, 1.42] times 2^k is a normal
+// number, so y · 2^k1 · 2^(k − k1) is exactly y · 2^k, one multiplication. (The NEAT sigmoid's exp is on the critical
+// path of every one-lane decision.) tests/test_vmath.cpp compares both forms.
+template <>
+inline double exp<double>(const double& x) {
+  if (!(x >= -708.0 && x <= 709.0)) return detail::exp_any(x);
+  double k = 0.0;
+  const double y = detail::exp_reduced(x, k);
+  return y * detail::pow2(k);
 }
 
 template <class V>
