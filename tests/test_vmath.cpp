@@ -121,9 +121,9 @@ TEST(Vmath, EveryVectorLaneEqualsTheScalarFunctionBitForBit) {
   }
 }
 
-// The scalar exp takes a shorter form on [−708, 709] (vmath.hpp); it must give the general form's bits everywhere:
-// random arguments over the whole domain and near 0, a few ulps around both ends of the short form's range and
-// around every point where the reduction's k changes near its ends (x = (m + ½) ln 2), and the special values.
+// exp takes a shorter form on [−708, 709] (vmath.hpp); it must give the general form's bits everywhere: random
+// arguments over the whole domain and near 0, a few ulps around both ends of the short form's range and around every
+// point where the reduction's k changes near its ends (x = (m + ½) ln 2), and the special values. (Registers: below.)
 TEST(Vmath, ScalarExpShortFormGivesTheGeneralFormsBits) {
   auto same = [](double x) {
     return std::bit_cast<std::uint64_t>(vm::exp(x)) == std::bit_cast<std::uint64_t>(vm::detail::exp_any(x));
@@ -151,6 +151,27 @@ TEST(Vmath, ScalarExpShortFormGivesTheGeneralFormsBits) {
   for (const double x : {inf, -inf, std::numeric_limits<double>::quiet_NaN(), 1e-310, -1e-310, 745.0, -746.0})
     EXPECT_EQ(std::bit_cast<std::uint64_t>(vm::exp(x)), std::bit_cast<std::uint64_t>(vm::detail::exp_any(x))) << x;
   EXPECT_GT(checked, 3000000);
+}
+
+// A register takes the short form when all its lanes are in range, the general one otherwise: each lane must be the
+// scalar exp's bits either way, in the widest register and in the narrower ones (simd::Batch2, simd::Batch4).
+template <class B>
+void expect_exp_lanes_equal_the_scalar(Rng& rng) {
+  alignas(64) double in[B::size], out[B::size];
+  for (int i = 0; i < 100000; ++i) {
+    const bool wide = i % 3 == 0;  // some registers with lanes beyond the short form's range
+    for (std::size_t k = 0; k < B::size; ++k) in[k] = wide ? rng.uniform(-760.0, 720.0) : rng.uniform(-40.0, 40.0);
+    vm::exp(B::load_aligned(in)).store_aligned(out);
+    for (std::size_t k = 0; k < B::size; ++k)
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(out[k]), std::bit_cast<std::uint64_t>(vm::exp(in[k])))
+          << "exp(" << in[k] << ") in lane " << k << " of " << B::size;
+  }
+}
+TEST(Vmath, ExpInEveryRegisterWidthEqualsTheScalarBitForBit) {
+  Rng rng(13);
+  expect_exp_lanes_equal_the_scalar<simd::Batch>(rng);
+  expect_exp_lanes_equal_the_scalar<simd::Batch4>(rng);
+  expect_exp_lanes_equal_the_scalar<simd::Batch2>(rng);
 }
 
 TEST(Vmath, DomainsAndSpecialValues) {

@@ -3,7 +3,12 @@
 #include "neuroevo/vmath.hpp"
 
 #include <algorithm>
-#include <map>
+#include <climits>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include <fmt/format.h>
 
 namespace neuroevo::neat {
 
@@ -25,11 +30,12 @@ simd::Batch steepened_sigmoid(const simd::Batch& x) {
 }
 
 Network::Network(const Genome& genome, double bias) : bias_(bias) {
-  std::map<int, int> index;  // node id → index
+  std::vector<std::pair<int, int>> index;  // (node id, index), sorted by id (a network is built for every offspring)
+  index.reserve(genome.nodes().size());
   auto place = [&](NodeType type) {
     for (const auto& n : genome.nodes())
       if (n.type == type) {
-        index[n.id] = static_cast<int>(types_.size());
+        index.emplace_back(n.id, static_cast<int>(types_.size()));
         types_.push_back(type);
       }
   };
@@ -37,14 +43,20 @@ Network::Network(const Genome& genome, double bias) : bias_(bias) {
   place(NodeType::Bias);
   place(NodeType::Output);
   place(NodeType::Hidden);
+  std::sort(index.begin(), index.end());
+  auto at = [&](int id) {
+    const auto it = std::lower_bound(index.begin(), index.end(), std::pair<int, int>(id, INT_MIN));
+    if (it == index.end() || it->first != id) throw std::out_of_range(fmt::format("network: no node {}", id));
+    return it->second;
+  };
   for (const auto& n : genome.nodes()) {
     if (n.type == NodeType::Input) ++inputs_;
-    if (n.type == NodeType::Output) output_index_.push_back(index.at(n.id));
-    if (n.type == NodeType::Bias) bias_index_ = index.at(n.id);
+    if (n.type == NodeType::Output) output_index_.push_back(at(n.id));
+    if (n.type == NodeType::Bias) bias_index_ = at(n.id);
   }
   outputs_ = static_cast<int>(output_index_.size());
   for (const auto& c : genome.connections())
-    if (c.enabled) links_.push_back({index.at(c.in), index.at(c.out), c.weight});
+    if (c.enabled) links_.push_back({at(c.in), at(c.out), c.weight});
   by_target_ = links_;
   std::stable_sort(by_target_.begin(), by_target_.end(), [](const Link& a, const Link& b) { return a.to < b.to; });
   for (std::size_t i = 0; i < by_target_.size(); ++i) {
@@ -71,11 +83,13 @@ bool Network::propagate(double* activation, std::uint8_t* active, double* sum, s
                         const double* input, double* output) const {
   const std::size_t n = types_.size();
   auto node = [w](auto* base, std::size_t i) { return base + i * w; };
-  std::copy_n(input, static_cast<std::size_t>(inputs_) * w, activation);
-  std::fill_n(active, inputs_, std::uint8_t{1});
+  // Plain loops for these few values (network.cpp is built without loop-to-library-call distribution: a call to
+  // memcpy or memset per decision costs more than the copy).
+  for (std::size_t k = 0; k < static_cast<std::size_t>(inputs_) * w; ++k) activation[k] = input[k];
+  for (std::size_t i = 0; i < static_cast<std::size_t>(inputs_); ++i) active[i] = 1;
   if (bias_index_ >= 0) {
     const auto b = static_cast<std::size_t>(bias_index_);
-    std::fill_n(node(activation, b), w, bias_);
+    for (std::size_t k = 0; k < w; ++k) node(activation, b)[k] = bias_;
     active[b] = 1;
   }
   auto outputs_off = [&] {
@@ -91,7 +105,7 @@ bool Network::propagate(double* activation, std::uint8_t* active, double* sum, s
     }
     // Each node's sum: 0 plus weight × activation over its links from active nodes, in link order (a node no
     // active link reaches keeps its activation, so its sum is never read).
-    std::fill_n(reached, n, std::uint8_t{0});
+    for (std::size_t i = 0; i < n; ++i) reached[i] = 0;
     for (const Into& g : into_) {
       const auto first = std::find_if(by_target_.begin() + static_cast<std::ptrdiff_t>(g.begin),
                                       by_target_.begin() + static_cast<std::ptrdiff_t>(g.end),
@@ -119,11 +133,8 @@ bool Network::propagate(double* activation, std::uint8_t* active, double* sum, s
   for (int k = 0; k < outputs_; ++k) {
     const auto o = static_cast<std::size_t>(output_index_[static_cast<std::size_t>(k)]);
     double* out = output + static_cast<std::size_t>(k) * w;
-    if (active[o] != 0) {
-      std::copy_n(node(activation, o), w, out);
-    } else {
-      std::fill_n(out, w, 0.0);
-    }
+    const double* from = node(activation, o);
+    for (std::size_t q = 0; q < w; ++q) out[q] = active[o] != 0 ? from[q] : 0.0;
   }
   return ok;
 }

@@ -11,6 +11,7 @@
 //   atan              every finite x; atan2(y, x) every finite y, x (atan2(±0, +0) = ±0, atan2(±0, −0) = ±π); NaN in,
 //                     NaN out
 #include <limits>
+#include <type_traits>
 
 #include "neuroevo/simd.hpp"
 
@@ -126,20 +127,22 @@ V exp_any(const V& x) {
 
 }  // namespace detail
 
+// The same bits with less work where the work cannot change a bit: for x in [−708, 709] the clamp and the range
+// selections keep x and the scaled result, k lies in [−1021, 1023], and y ∈ [0.7, 1.42] times 2^k is a normal number,
+// so y · 2^k1 · 2^(k − k1) is exactly y · 2^k, one multiplication. A register takes that form when all its lanes are
+// in the range. (The NEAT sigmoid's exp is on the critical path of every one-lane decision.) tests/test_vmath.cpp
+// compares both forms.
 template <class V>
 V exp(const V& x) {
-  return detail::exp_any(x);
-}
-
-// One value, the same bits with less work where the work cannot change a bit: for x in [−708, 709] the clamp and the
-// range selections keep x and the scaled result, k lies in [−1021, 1023], and y ∈ [0.7, 1.42] times 2^k is a normal
-// number, so y · 2^k1 · 2^(k − k1) is exactly y · 2^k, one multiplication. (The NEAT sigmoid's exp is on the critical
-// path of every one-lane decision.) tests/test_vmath.cpp compares both forms.
-template <>
-inline double exp<double>(const double& x) {
-  if (!(x >= -708.0 && x <= 709.0)) return detail::exp_any(x);
-  double k = 0.0;
-  const double y = detail::exp_reduced(x, k);
+  bool short_form = false;
+  if constexpr (std::is_same_v<V, double>) {
+    short_form = x >= -708.0 && x <= 709.0;
+  } else {
+    short_form = xsimd::all((x >= V(-708.0)) & (x <= V(709.0)));
+  }
+  if (!short_form) return detail::exp_any(x);
+  V k(0.0);
+  const V y = detail::exp_reduced(x, k);
   return y * detail::pow2(k);
 }
 
