@@ -7,5 +7,3 @@ target_link_libraries(neuroevo_neat_genome PUBLIC neuroevo::framework PRIVATE ne
 # The NEAT algorithm plug-in.
 neuroevo_add_builtin(neuroevo_algorithm_neat SOURCES neat.cpp REGISTER neuroevo::neat::register_neat)
 target_link_libraries(neuroevo_algorithm_neat PUBLIC neuroevo::neat_genome)
-# A decision copies a few values at a time: plain loops, not a memcpy or memset call per copy.
-set_source_files_properties(network.cpp neat_policy.cpp PROPERTIES COMPILE_OPTIONS -fno-tree-loop-distribute-patterns)

@@ -43,7 +43,7 @@ class NeatController final : public Controller {
   }
 
   void act(const Observations& obs, std::span<const std::uint8_t> active, ActionBatch& actions) override {
-    for (std::size_t lane = 0; lane < active.size(); ++lane) running_[lane] = active[lane];
+    std::copy(active.begin(), active.end(), running_.begin());
     activate(obs, active);
     const ActionSpace& space = actions.space;
     for (std::size_t lane = 0; lane < state_.lanes; ++lane) {

@@ -83,13 +83,11 @@ bool Network::propagate(double* activation, std::uint8_t* active, double* sum, s
                         const double* input, double* output) const {
   const std::size_t n = types_.size();
   auto node = [w](auto* base, std::size_t i) { return base + i * w; };
-  // Plain loops for these few values (network.cpp is built without loop-to-library-call distribution: a call to
-  // memcpy or memset per decision costs more than the copy).
-  for (std::size_t k = 0; k < static_cast<std::size_t>(inputs_) * w; ++k) activation[k] = input[k];
-  for (std::size_t i = 0; i < static_cast<std::size_t>(inputs_); ++i) active[i] = 1;
+  std::copy_n(input, static_cast<std::size_t>(inputs_) * w, activation);
+  std::fill_n(active, inputs_, std::uint8_t{1});
   if (bias_index_ >= 0) {
     const auto b = static_cast<std::size_t>(bias_index_);
-    for (std::size_t k = 0; k < w; ++k) node(activation, b)[k] = bias_;
+    std::fill_n(node(activation, b), w, bias_);
     active[b] = 1;
   }
   auto outputs_off = [&] {
@@ -105,7 +103,7 @@ bool Network::propagate(double* activation, std::uint8_t* active, double* sum, s
     }
     // Each node's sum: 0 plus weight × activation over its links from active nodes, in link order (a node no
     // active link reaches keeps its activation, so its sum is never read).
-    for (std::size_t i = 0; i < n; ++i) reached[i] = 0;
+    std::fill_n(reached, n, std::uint8_t{0});
     for (const Into& g : into_) {
       const auto first = std::find_if(by_target_.begin() + static_cast<std::ptrdiff_t>(g.begin),
                                       by_target_.begin() + static_cast<std::ptrdiff_t>(g.end),
@@ -133,8 +131,11 @@ bool Network::propagate(double* activation, std::uint8_t* active, double* sum, s
   for (int k = 0; k < outputs_; ++k) {
     const auto o = static_cast<std::size_t>(output_index_[static_cast<std::size_t>(k)]);
     double* out = output + static_cast<std::size_t>(k) * w;
-    const double* from = node(activation, o);
-    for (std::size_t q = 0; q < w; ++q) out[q] = active[o] != 0 ? from[q] : 0.0;
+    if (active[o] != 0) {
+      std::copy_n(node(activation, o), w, out);
+    } else {
+      std::fill_n(out, w, 0.0);
+    }
   }
   return ok;
 }
