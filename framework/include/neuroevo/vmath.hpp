@@ -133,7 +133,7 @@ V exp_any(const V& x) {
 // in the range. (The NEAT sigmoid's exp is on the critical path of every one-lane decision.) tests/test_vmath.cpp
 // compares both forms.
 template <class V>
-V exp(const V& x) {
+[[gnu::always_inline]] inline V exp(const V& x) {  // inline in the sigmoid: it is on every decision's path
   bool short_form = false;
   if constexpr (std::is_same_v<V, double>) {
     short_form = x >= -708.0 && x <= 709.0;
