@@ -215,11 +215,13 @@ TEST(DoublePole, VectorLanesEqualTheScalarReferenceBitForBit) {
     const auto task = make_task(name, {{"max_steps", {"400", "t"}}});
     Rng rng(23);
     std::vector<Point> starts;
+    starts.reserve(21);
     for (int k = 0; k < 21; ++k)
       starts.push_back({{rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-0.2, 0.2), rng.uniform(-0.5, 0.5),
                          rng.uniform(-0.2, 0.2), rng.uniform(-0.5, 0.5)}});
     auto batch = task->start(starts);
     std::vector<State> ref;
+    ref.reserve(starts.size());
     for (const auto& q : starts)
       ref.push_back({q.values[0], q.values[1], q.values[2], q.values[3], q.values[4], q.values[5]});
     ActionBatch actions(task->action_space(), static_cast<int>(starts.size()));
@@ -261,8 +263,10 @@ TEST(DoublePole, PoliciesSharingOneLockstepBatchScoreAsAlone) {
     Rng rng(9);
     InnovationTracker tracker(100, 0);
     std::vector<NeatPolicy> policies;
+    policies.reserve(40);
     for (int i = 0; i < 40; ++i) policies.emplace_back(Genome::minimal(task->observation_size(), 1, tracker, rng), 0.5);
     std::vector<const Policy*> refs;
+    refs.reserve(policies.size());
     for (const auto& p : policies) refs.push_back(&p);
     const std::vector<Point> points{default_points(*task).front()};
     const Evaluator together(*task, 1, 64), alone(*task, 1, 1);
