@@ -148,27 +148,22 @@ std::vector<Outcome> play_batch(const Policy& policy, EpisodeBatch& batch, const
 }
 
 namespace {
-// Rows [first, first + n) of `from` into `to` (n × from.cols(), sized once): one contiguous run per column of the
-// column-major arrays, which is most of a decision's bookkeeping for a policy of one lane when done as a block copy.
-void copy_rows(const Observations& from, Eigen::Index first, Eigen::Index n, Observations& to) {
-  if (to.rows() != n || to.cols() != from.cols()) to.resize(n, from.cols());
-  if (n == 1) {  // one value per column: a strided loop, not a library call per column
-    for (Eigen::Index j = 0; j < from.cols(); ++j) to.data()[j] = from.data()[j * from.rows() + first];
-    return;
+// Rows [from_first, from_first + n) of `from` into rows [to_first, to_first + n) of `to`, both column-major with the
+// same columns: one contiguous run per column, one value per column for a policy of one lane (an Eigen block
+// assignment was most of such a policy's bookkeeping per decision).
+void copy_rows(const Observations& from, Eigen::Index from_first, Observations& to, Eigen::Index to_first,
+               Eigen::Index n) {
+  if (from.cols() != to.cols() || from_first + n > from.rows() || to_first + n > to.rows())
+    throw std::logic_error("run_together: a policy's rows do not fit the batch's");
+  for (Eigen::Index j = 0; j < from.cols(); ++j) {
+    const double* src = from.data() + j * from.rows() + from_first;
+    double* dst = to.data() + j * to.rows() + to_first;
+    if (n == 1) {
+      *dst = *src;
+    } else {
+      std::copy_n(src, n, dst);
+    }
   }
-  for (Eigen::Index j = 0; j < from.cols(); ++j)
-    std::copy_n(from.data() + j * from.rows() + first, n, to.data() + j * n);
-}
-// `from` (n × cols) into rows [first, first + n) of `to`.
-void copy_rows_into(const Observations& from, Eigen::Index first, Observations& to) {
-  const Eigen::Index n = from.rows();
-  if (from.cols() != to.cols() || first + n > to.rows())
-    throw std::logic_error("a controller's actions do not have its lanes × the action space's size");
-  if (n == 1) {
-    for (Eigen::Index j = 0; j < from.cols(); ++j) to.data()[j * to.rows() + first] = from.data()[j];
-    return;
-  }
-  for (Eigen::Index j = 0; j < from.cols(); ++j) std::copy_n(from.data() + j * n, n, to.data() + j * to.rows() + first);
 }
 }  // namespace
 
@@ -215,12 +210,13 @@ std::vector<Outcome> run_together(const Task& task, std::span<const PolicyEpisod
     for (Member* m : running) {
       const auto f = static_cast<std::size_t>(m->first), n = static_cast<std::size_t>(m->lanes);
       if (!trial.empty()) m->controller->flush(trial.subspan(f, n));
-      copy_rows(obs, m->first, m->lanes, m->obs);
+      if (m->obs.rows() != m->lanes || m->obs.cols() != obs.cols()) m->obs.resize(m->lanes, obs.cols());
+      copy_rows(obs, m->first, m->obs, 0, m->lanes);
       m->controller->act(m->obs, active.subspan(f, n), m->actions);
       if (discrete)
         std::copy(m->actions.index.begin(), m->actions.index.end(), all.index.begin() + m->first);
       else
-        copy_rows_into(m->actions.values, m->first, all.values);
+        copy_rows(m->actions.values, 0, all.values, m->first, m->lanes);
     }
     batch->step(all);
   }

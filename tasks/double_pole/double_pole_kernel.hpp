@@ -140,35 +140,23 @@ StateV<V> advance(const StateV<V>& a, const StateV<V>& d, const V& step) {
           a.dth1 + step * d.dth1, a.th2 + step * d.th2, a.dth2 + step * d.dth2};
 }
 
-// The RK4 step's result from the state and its four stages' derivatives.
-template <class V>
-[[gnu::always_inline]] inline StateV<V> combine(const Coefficients& k, const StateV<V>& x, const StateV<V>& d1,
-                                                const StateV<V>& d2, const StateV<V>& d3, const StateV<V>& d4) {
-  const V h6(k.h6), two(2.0);
-  auto rk4 = [&](const V& xi, const V& a, const V& b, const V& c, const V& d) {
-    return xi + h6 * (a + two * b + two * c + d);
-  };
-  return {rk4(x.x, d1.x, d2.x, d3.x, d4.x),           rk4(x.dx, d1.dx, d2.dx, d3.dx, d4.dx),
-          rk4(x.th1, d1.th1, d2.th1, d3.th1, d4.th1), rk4(x.dth1, d1.dth1, d2.dth1, d3.dth1, d4.dth1),
-          rk4(x.th2, d1.th2, d2.th2, d3.th2, d4.th2), rk4(x.dth2, d1.dth2, d2.dth2, d3.dth2, d4.dth2)};
-}
-template <class V>
-V force_of(const Coefficients& k, const V& output) {
-  return (output - V(0.5)) * V(k.force_mag) * V(2.0);
-}
-
 // One decision: two RK4 steps of tau holding the force of output a ∈ [0, 1], (a − 0.5) · force_magnitude · 2. Lanes
 // outside `live` are left unspecified (their sin and cos are not computed).
 template <class V>
 StateV<V> decide(const Coefficients& k, StateV<V> x, const V& output, Live live = kAllLanes) {
-  const V force = force_of(k, output);
-  const V h(k.h), h2(k.h2);
+  const V force = (output - V(0.5)) * V(k.force_mag) * V(2.0);
+  const V h(k.h), h2(k.h2), h6(k.h6), two(2.0);
+  auto rk4 = [&](const V& xi, const V& d1, const V& d2, const V& d3, const V& d4) {
+    return xi + h6 * (d1 + two * d2 + two * d3 + d4);
+  };
   for (int i = 0; i < 2; ++i) {
-    const StateV<V> d1 = derivatives(k, x, force, live);
-    const StateV<V> d2 = derivatives(k, advance(x, d1, h2), force, live);
-    const StateV<V> d3 = derivatives(k, advance(x, d2, h2), force, live);
-    const StateV<V> d4 = derivatives(k, advance(x, d3, h), force, live);
-    x = combine(k, x, d1, d2, d3, d4);
+    const StateV<V> k1 = derivatives(k, x, force, live);
+    const StateV<V> k2 = derivatives(k, advance(x, k1, h2), force, live);
+    const StateV<V> k3 = derivatives(k, advance(x, k2, h2), force, live);
+    const StateV<V> k4 = derivatives(k, advance(x, k3, h), force, live);
+    x = {rk4(x.x, k1.x, k2.x, k3.x, k4.x),           rk4(x.dx, k1.dx, k2.dx, k3.dx, k4.dx),
+         rk4(x.th1, k1.th1, k2.th1, k3.th1, k4.th1), rk4(x.dth1, k1.dth1, k2.dth1, k3.dth1, k4.dth1),
+         rk4(x.th2, k1.th2, k2.th2, k3.th2, k4.th2), rk4(x.dth2, k1.dth2, k2.dth2, k3.dth2, k4.dth2)};
   }
   return x;
 }

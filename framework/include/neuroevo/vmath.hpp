@@ -90,10 +90,6 @@ V pow2(const V& n) {
   return simd::from_bits(simd::shift_left_52(simd::to_bits(t)));
 }
 
-}  // namespace detail
-
-namespace detail {
-
 inline constexpr double kExpInvLn2 = 1.44269504088896338700e+00;
 inline constexpr double kExpLn2Hi = 6.93147180369123816490e-01;
 inline constexpr double kExpLn2Lo = 1.90821492927058770002e-10;
