@@ -249,7 +249,7 @@ TEST(DoublePole, VectorLanesEqualTheScalarReferenceBitForBit) {
     }
     EXPECT_GT(compared, 21 * 5) << name;
     EXPECT_GT(decisions, 10) << name;
-    EXPECT_TRUE(chunks.count(1) && chunks.count(2) && (chunks.count(3) || chunks.count(4)) &&
+    EXPECT_TRUE(chunks.count(1) && chunks.count(2) && (simd::kWidth <= 2 || chunks.count(3) || chunks.count(4)) &&
                 (simd::kWidth <= 4 || chunks.count(5) || chunks.count(6) || chunks.count(7) || chunks.count(8)))
         << name << ": not every register width ran";
   }
