@@ -2,6 +2,7 @@
 # runtime the executable, the built-in plug-ins and run-time plug-ins share. It is a shared library so that a plug-in
 # loaded at run time and the host use one copy of the framework's code.
 add_library(neuroevo_framework SHARED
+  src/champion.cpp
   src/evaluator.cpp
   src/params.cpp
   src/point_population.cpp

@@ -64,6 +64,7 @@ SettingsSchema<Settings> settings() {
             "Every generation all points are new draws of the task's start distribution (point_gap 0); not in NEAT "
             "1.2.1 (docs/decisions.md).");
   add_point_rules(s, &S::point_rules);
+  add_champion_rule(s, &S::champion);
   s.finish([](const S& x) {
     PointPopulation::check_sizes(x.point_size, x.point_gap, "neat");
     if (x.fresh_points && x.point_gap != 0)
@@ -84,6 +85,7 @@ int Neat::speciate(const Genome& g) {
 }
 
 void Neat::initialize(RunContext& ctx) {
+  check_champion_rule(s_.champion.rule, ctx.task, "neat");
   const ActionSpace space = ctx.task.action_space();
   if (ctx.task.observation_size() < 1 || space.size() < (space.is_discrete() ? 2 : 1))
     throw UsageError("neat needs a task with at least one observation and two actions (or one action value)");
@@ -372,11 +374,26 @@ GenerationReport Neat::run_generation(RunContext& ctx, int generation) {
   const std::uint64_t evaluations_before = ctx.evaluator.counts().evaluations;
   const OutcomeTable table = evaluate(ctx);
   if (s_.point_rules.needs_keys()) points_.score(table, starts_of(ctx.task, "neat"));
-  std::size_t best = 0;
+  // The champion rule names the champion; by default it is the fittest genome.
+  std::size_t fittest = 0;
   double mean = 0.0;
+  std::vector<double> fitness(population_.size());
   for (std::size_t i = 0; i < population_.size(); ++i) {
+    fitness[i] = population_[i].fitness;
     mean += population_[i].fitness / static_cast<double>(population_.size());
-    if (population_[i].fitness > population_[best].fitness) best = i;
+    if (population_[i].fitness > population_[fittest].fitness) fittest = i;
+  }
+  std::size_t best = choose_champion(s_.champion.rule, table, points_.points(), ctx.task, fitness);
+  if (s_.champion.rule == ChampionRule::Validation && generation + 1 == s_.generations) {
+    std::vector<Candidate> candidates;
+    candidates.reserve(population_.size());
+    for (const auto& o : population_) candidates.push_back({o.id, o.policy.get()});
+    const Starts& starts = starts_of(ctx.task, "neat");
+    const auto validation = validation_points(starts, s_.champion.validation_points, ctx.seed);
+    best = choose_on_validation(ctx.evaluator.evaluate(candidates, validation), validation, starts, fitness);
+    std::vector<std::uint64_t> live;
+    for (const auto& o : population_) live.push_back(o.id);
+    ctx.evaluator.retain(live, points_.points());  // the validation outcomes go, as after every evaluation
   }
   if (s_.stop_when_solved) {
     // The first genome (in population order) with a solved outcome on the success point.
@@ -402,15 +419,18 @@ GenerationReport Neat::run_generation(RunContext& ctx, int generation) {
   champion_ = population_[best].policy;
   champion_id_ = population_[best].id;
   champion_fitness_ = population_[best].fitness;
-  if (champion_fitness_ > highest_fitness_) {
-    highest_fitness_ = champion_fitness_;
+  // The generation's best fitness: the champion's under the mean rule (where a solver named by stop_when_solved counts
+  // as the best, as it always did), the fittest genome's under another rule.
+  const double top = s_.champion.rule == ChampionRule::Mean ? champion_fitness_ : population_[fittest].fitness;
+  if (top > highest_fitness_) {
+    highest_fitness_ = top;
     highest_last_changed_ = 0;
   } else {
     ++highest_last_changed_;
   }
   double hidden = 0.0;
   for (const auto& o : population_) hidden += o.genome().hidden();
-  return {champion_fitness_,
+  return {top,
           mean,
           {{"species", static_cast<double>(species_.size())},
            {"mean_hidden_nodes", hidden / static_cast<double>(population_.size())},
@@ -456,6 +476,7 @@ nlohmann::json Neat::save_state() const {
 }
 
 void Neat::load_state(const nlohmann::json& state, RunContext& ctx) {
+  check_champion_rule(s_.champion.rule, ctx.task, "neat");
   points_ = PointPopulation::from_json(state.at("points"), ctx.task);
   tracker_ = InnovationTracker::from_json(state.at("tracker"));
   next_id_ = json_int<std::uint64_t>(state.at("next_id"));

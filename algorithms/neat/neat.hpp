@@ -15,6 +15,7 @@
 #include "neat/genome.hpp"
 #include "neat/neat_policy.hpp"
 #include "neuroevo/algorithm.hpp"
+#include "neuroevo/champion.hpp"
 #include "neuroevo/point_population.hpp"
 #include "neuroevo/settings.hpp"
 
@@ -35,7 +36,8 @@ struct Settings {
   double bias;
   bool stop_when_solved;
   bool fresh_points = false;
-  PointRules point_rules;  // point_fresh, point_parent, point_removal (the SBB code family's point rules)
+  PointRules point_rules;   // point_fresh, point_parent, point_removal (the SBB code family's point rules)
+  ChampionChoice champion;  // how the champion is named (neuroevo/champion.hpp)
 };
 
 // NEAT's parameters bound to Settings (Table 3).

@@ -68,6 +68,7 @@ SettingsSchema<Settings> settings(int default_levels) {
             "When the level's champion is not among the hosts that survive its last selection, it joins the frozen "
             "hosts as one more meta action.");
   add_point_rules(s, &S::point_rules);
+  add_champion_rule(s, &S::champion);
   s.finish([](S& x) {
     if (x.host_gap >= x.host_size)
       throw UsageError(
@@ -189,6 +190,7 @@ void Sbb::start_level(Rng& rng) {
 }
 
 void Sbb::adopt_task(const Task& task) {
+  check_champion_rule(s_.champion.rule, task, "sbb");
   const ActionSpace space = task.action_space();
   if (!space.is_discrete())
     throw UsageError(fmt::format(
@@ -317,10 +319,13 @@ GenerationReport Sbb::run_generation(RunContext& ctx, int generation) {
   const std::vector<double> shared = shared_fitness(table);
   std::vector<double> mean(hosts_.size(), 0.0);
   for (std::size_t i = 0; i < hosts_.size(); ++i) mean[i] = table.mean_fitness(i);
-  // The champion: the best mean outcome on the current points (ties to the older host).
-  std::size_t best = 0;
-  for (std::size_t i = 1; i < hosts_.size(); ++i)
-    if (mean[i] > mean[best]) best = i;
+  // The champion: by default the best mean outcome on the current points (ties to the older host).
+  std::size_t best = choose_champion(s_.champion.rule, table, points_.points(), ctx.task, mean);
+  if (s_.champion.rule == ChampionRule::Validation && (generation + 1) % s_.generations == 0) {
+    const Starts& starts = starts_of(ctx.task, "sbb");
+    const auto validation = validation_points(starts, s_.champion.validation_points, ctx.seed);
+    best = choose_on_validation(ctx.evaluator.evaluate(candidates, validation), validation, starts, mean);
+  }
   champion_ = hosts_[best].policy;
   champion_fitness_ = mean[best];
   const double mean_all = std::accumulate(mean.begin(), mean.end(), 0.0) / static_cast<double>(mean.size());
@@ -346,7 +351,7 @@ GenerationReport Sbb::run_generation(RunContext& ctx, int generation) {
     finished_early_ = ctx.task.has_goal() && ctx.task.solves(*champion_);
   double host_size = 0.0;
   for (const auto& h : hosts_) host_size += static_cast<double>(h.members.size());
-  return {champion_fitness_,
+  return {*std::max_element(mean.begin(), mean.end()),
           mean_all,
           {{"level", level_},
            {"symbionts", static_cast<double>(symbionts_.size())},
@@ -462,10 +467,11 @@ void Sbb::load_state(const nlohmann::json& state, RunContext& ctx) {
 }
 
 bool Sbb::continue_from(const Params& previous) {
-  // Keys that act only when a level begins may differ when the run goes on with more levels.
+  // Keys that act only when a level begins may differ when the run goes on with more levels; the champion rule only
+  // names the champion.
   const bool more_levels = params_.get_int("levels") > previous.get_int("levels");
   for (const auto& [key, value] : params_.values()) {
-    if (key == "levels" || key == "stop_when_solved") continue;
+    if (key == "levels" || key == "stop_when_solved" || key == "champion") continue;
     if (more_levels && (key == "points_per_level" || key == "freeze_champion")) continue;
     if (previous.values().at(key) != value) return false;
   }

@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "neuroevo/algorithm.hpp"
+#include "neuroevo/champion.hpp"
 #include "neuroevo/params.hpp"
 #include "neuroevo/point_population.hpp"
 #include "neuroevo/settings.hpp"
@@ -36,6 +37,8 @@ struct Settings {
   double bid_epsilon;      // bids closer than this count as equal
   bool prune;              // remove members that never won a bid (at size ω; from every host at a level's end)
   bool freeze_champion;    // the level's champion joins the frozen hosts when selection removed it
+  // Beyond the paper (docs/decisions.md, issue 23): how the champion is named; the paper's mean by default.
+  ChampionChoice champion;
 };
 
 // SBB's parameters bound to Settings (Table 2); `default_levels` is 1 for sbb, 2 for hsbb.
