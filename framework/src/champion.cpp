@@ -4,6 +4,7 @@
 #include <optional>
 #include <stdexcept>
 #include <tuple>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -14,11 +15,23 @@ namespace neuroevo {
 
 namespace {
 
-std::size_t best_by_mean(std::span<const double> mean) {
+// The first of candidates 0 … n−1 with the largest key(c) (keys compare as tuples do).
+template <class Key>
+std::size_t first_best(std::size_t n, const Key& key) {
   std::size_t best = 0;
-  for (std::size_t i = 1; i < mean.size(); ++i)
-    if (mean[i] > mean[best]) best = i;
+  auto best_key = key(0);
+  for (std::size_t c = 1; c < n; ++c) {
+    auto k = key(c);
+    if (k > best_key) {
+      best = c;
+      best_key = std::move(k);
+    }
+  }
   return best;
+}
+
+std::size_t best_by_mean(std::span<const double> mean) {
+  return first_best(mean.size(), [&](std::size_t c) { return mean[c]; });
 }
 
 // The first of `points` that is the task's success point.
@@ -50,10 +63,7 @@ std::size_t choose_champion(ChampionRule rule, const OutcomeTable& table, std::s
         const Outcome& o = table.at(c, *k);
         return std::make_tuple(o.solved, o.solved ? -o.steps : 0, o.fitness, mean[c]);
       };
-      std::size_t best = 0;
-      for (std::size_t c = 1; c < mean.size(); ++c)
-        if (key(c) > key(best)) best = c;
-      return best;
+      return first_best(mean.size(), key);
     }
     case ChampionRule::Solved: {
       const auto key = [&](std::size_t c) {
@@ -61,16 +71,7 @@ std::size_t choose_champion(ChampionRule rule, const OutcomeTable& table, std::s
         for (std::size_t k = 0; k < table.num_points; ++k) solved += table.at(c, k).solved ? 1 : 0;
         return std::make_pair(solved, mean[c]);
       };
-      std::size_t best = 0;
-      auto best_key = key(0);
-      for (std::size_t c = 1; c < mean.size(); ++c) {
-        const auto k = key(c);
-        if (k > best_key) {
-          best = c;
-          best_key = k;
-        }
-      }
-      return best;
+      return first_best(mean.size(), key);
     }
   }
   return best_by_mean(mean);
@@ -99,16 +100,7 @@ std::size_t choose_on_validation(const OutcomeTable& validation, std::span<const
     for (std::size_t k = 0; k < points.size(); ++k) solved += counts[k] != 0 && validation.at(c, k).solved ? 1 : 0;
     return std::make_tuple(solved, validation.mean_fitness(c), mean[c]);
   };
-  std::size_t best = 0;
-  auto best_key = key(0);
-  for (std::size_t c = 1; c < mean.size(); ++c) {
-    const auto k = key(c);
-    if (k > best_key) {
-      best = c;
-      best_key = k;
-    }
-  }
-  return best;
+  return first_best(mean.size(), key);
 }
 
 void check_champion_rule(ChampionRule rule, const Task& task, const std::string& owner) {
