@@ -283,3 +283,11 @@ TEST(ChampionRule, SbbValidatesAtTheLevelsLastGenerationOnly) {
     }
   }
 }
+
+TEST(ChampionRule, BeyondThePaperOptionsDefaultToThePapers) {
+  const auto s = sbb::settings(1).defaults();
+  EXPECT_EQ(s.champion.rule, ChampionRule::Mean);
+  EXPECT_EQ(s.champion.validation_points, 100);
+  EXPECT_EQ(s.host_fitness, sbb::Settings::HostFitness::Shared);
+  EXPECT_EQ(neat::settings().defaults().champion.rule, ChampionRule::Mean);
+}

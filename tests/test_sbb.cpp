@@ -80,6 +80,30 @@ TEST(SharedFitness, EquationOneOnAHandComputedTable) {
   EXPECT_DOUBLE_EQ(s[2], 0.125);          // (0.5/1)³
 }
 
+TEST(SharedFitness, SolvedShareRanksTheGeneralistAboveTheBestScorer) {
+  // Solved outcomes: host 0 solves points 0 and 1, host 1 point 0, host 2 point 2 (alone), host 3 nothing but scores
+  // highest on Eq. 1's terms.
+  OutcomeTable t{4, 3, {}};
+  t.outcomes = {{0.6, true, 1},  {0.6, true, 1},  {0.0, false, 1},   // 0
+                {0.6, true, 1},  {0.0, false, 1}, {0.0, false, 1},   // 1
+                {0.0, false, 1}, {0.0, false, 1}, {0.5, true, 1},    // 2
+                {0.9, false, 1}, {0.9, false, 1}, {0.5, false, 1}};  // 3
+  const auto c = solved_share(t);
+  ASSERT_EQ(c.size(), 4u);
+  EXPECT_DOUBLE_EQ(c[0], 0.5 + 1.0);  // point 0 has two solvers, point 1 one
+  EXPECT_DOUBLE_EQ(c[1], 0.5);
+  EXPECT_DOUBLE_EQ(c[2], 1.0);
+  EXPECT_DOUBLE_EQ(c[3], 0.0);
+  const auto shared = shared_fitness(t);
+  EXPECT_GT(shared[3], shared[0]);  // Eq. 1 keeps host 3 before host 0 …
+  EXPECT_EQ(removal_order(t, shared, false).back(), 3u);
+  // … the solved share removes it first, then host 1, host 2, and keeps host 0.
+  EXPECT_EQ(removal_order(t, shared, true), (std::vector<std::size_t>{3, 1, 2, 0}));
+  // Equal shares: Eq. 1 decides, then the candidates' order.
+  OutcomeTable none{3, 1, {{0.2, false, 1}, {0.1, false, 1}, {0.2, false, 1}}};
+  EXPECT_EQ(removal_order(none, shared_fitness(none), true), (std::vector<std::size_t>{1, 0, 2}));
+}
+
 TEST(Sbb, PaperSizesComputeExactly8400OutcomesPerGeneration) {
   const auto task = swingup(20);  // short episodes: the counts do not depend on episode length
   Evaluator ev(*task, 2);

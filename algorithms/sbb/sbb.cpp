@@ -69,6 +69,11 @@ SettingsSchema<Settings> settings(int default_levels) {
             "hosts as one more meta action.");
   add_point_rules(s, &S::point_rules);
   add_champion_rule(s, &S::champion);
+  s.choice("host_fitness", &S::host_fitness, "shared",
+           std::vector<std::pair<std::string, S::HostFitness>>{{"shared", S::HostFitness::Shared},
+                                                               {"solved", S::HostFitness::Solved}},
+           "What selection ranks hosts by: shared (Eq. 1, the paper), or solved (competitive sharing of the points "
+           "each host solves, Rosin & Belew; ties by Eq. 1).");
   s.finish([](S& x) {
     if (x.host_gap >= x.host_size)
       throw UsageError(
@@ -329,10 +334,9 @@ GenerationReport Sbb::run_generation(RunContext& ctx, int generation) {
   champion_ = hosts_[best].policy;
   champion_fitness_ = mean[best];
   const double mean_all = std::accumulate(mean.begin(), mean.end(), 0.0) / static_cast<double>(mean.size());
-  // 5. remove the H_gap hosts of lowest shared fitness (ties: the older host goes first), then orphaned symbionts
-  std::vector<std::size_t> order(hosts_.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return shared[a] < shared[b]; });
+  // 5. remove the H_gap hosts of lowest shared fitness (ties: the older host goes first), then orphaned symbionts;
+  // host_fitness: solved ranks by the solved share first
+  const std::vector<std::size_t> order = removal_order(table, shared, s_.host_fitness == Settings::HostFitness::Solved);
   std::vector<std::uint8_t> removed(hosts_.size(), 0);
   for (int i = 0; i < s_.host_gap; ++i) removed[order[static_cast<std::size_t>(i)]] = 1;
   std::vector<Host> kept;

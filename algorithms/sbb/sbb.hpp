@@ -37,8 +37,10 @@ struct Settings {
   double bid_epsilon;      // bids closer than this count as equal
   bool prune;              // remove members that never won a bid (at size ω; from every host at a level's end)
   bool freeze_champion;    // the level's champion joins the frozen hosts when selection removed it
-  // Beyond the paper (docs/decisions.md, issue 23): how the champion is named; the paper's mean by default.
+  // Beyond the paper (docs/decisions.md, issue 23), the paper's by default: how the champion is named, and what
+  // selection ranks hosts by.
   ChampionChoice champion;
+  enum class HostFitness { Shared, Solved } host_fitness;
 };
 
 // SBB's parameters bound to Settings (Table 2); `default_levels` is 1 for sbb, 2 for hsbb.
