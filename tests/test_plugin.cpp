@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <string>
 
 #include "neuroevo/errors.hpp"
 #include "neuroevo/plugin.hpp"
@@ -77,8 +78,10 @@ TEST(Plugin, LoadFailuresAreClearUsageErrors) {
   EXPECT_EQ(load_error("/nonexistent/lib.so"), "plug-in /nonexistent/lib.so: no such file");
   EXPECT_NE(load_error(plugin_path("not_a_plugin")).find("not a neuroevo plug-in (no NEUROEVO_PLUGIN entry point)"),
             std::string::npos);
-  EXPECT_NE(load_error(plugin_path("bad_abi_plugin")).find("built for plug-in ABI 999, this neuroevo has ABI 7"),
-            std::string::npos);
+  EXPECT_NE(
+      load_error(plugin_path("bad_abi_plugin"))
+          .find("built for plug-in ABI 999, this neuroevo has ABI " + std::to_string(NEUROEVO_PLUGIN_ABI_VERSION)),
+      std::string::npos);
   TempDir dir;
   const auto junk = dir.write("junk.so", "this is not an ELF file");
   EXPECT_NE(load_error(junk).find("cannot be loaded"), std::string::npos);

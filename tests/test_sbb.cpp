@@ -7,6 +7,7 @@
 
 #include "neuroevo/errors.hpp"
 #include "neuroevo/registry.hpp"
+#include "neuroevo/trajectory.hpp"
 #include "sbb/sbb.hpp"
 #include "sbb/shared_fitness.hpp"
 #include "support/cli.hpp"
@@ -303,13 +304,41 @@ TEST(HierarchicalSbb, FrozenLevelsStayBitIdenticalAndRouteDecisions) {
       ASSERT_EQ(path[0], host.id);
       // the level-0 host on the path, as a policy of its own, takes the same action
       const Node* lower = nullptr;
-      for (const auto& n : h.frozen()[0])
-        if (n.id == path[1]) lower = &n;
+      std::size_t index = 0;
+      for (std::size_t n = 0; n < h.frozen()[0].size(); ++n)
+        if (h.frozen()[0][n].id == path[1]) {
+          lower = &h.frozen()[0][n];
+          index = n;
+        }
       ASSERT_NE(lower, nullptr);
       const PolicyTree alone(std::make_shared<FrozenLevels>(), *lower, 4, 3);
       ASSERT_EQ(alone.decide(x), a);
+      // The trace names that host by its index in the frozen level (champion.dot's h0_<index>).
+      std::vector<double> traced(1, -1.0);
+      host.policy->trace(x, traced);
+      ASSERT_EQ(traced[0], static_cast<double>(index));
     }
   }
+  // A trajectory of a level-1 policy marks the deciding level-0 host at every decision; a level-0 one has no column.
+  const auto& tree = *h.hosts().front().policy;
+  EXPECT_EQ(tree.trace_names(), std::vector<std::string>{"level0_host"});
+  const Point start = *task->success_point();
+  const Table t = policy_trajectory(*task, tree, start);
+  ASSERT_EQ(t.columns.back(), "level0_host");
+  ASSERT_FALSE(t.rows.empty());
+  auto batch = task->start(std::span<const Point>(&start, 1));
+  for (const auto& row : t.rows) {  // replay: the host the tree routes each observation to
+    const Observations& o = batch->observations();
+    const std::vector<double> x{o(0, 0), o(0, 1), o(0, 2), o(0, 3)};
+    std::vector<std::uint64_t> path;
+    const int a = tree.decide(x, &path);
+    EXPECT_EQ(h.frozen()[0].at(static_cast<std::size_t>(row.back())).id, path[1]);
+    batch->step(test::discrete_actions(task->action_space(), {a}));
+  }
+  EXPECT_EQ(PolicyTree(std::make_shared<FrozenLevels>(), h.frozen()[0][0], 4, 3).trace_names().size(), 0u);
+  EXPECT_EQ(policy_trajectory(*task, PolicyTree(std::make_shared<FrozenLevels>(), h.frozen()[0][0], 4, 3), start)
+                .columns.back(),
+            "in_capture_region");
 }
 
 TEST(PolicyTree, JsonRoundTripAndDotDrawing) {

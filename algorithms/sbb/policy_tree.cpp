@@ -78,7 +78,8 @@ void PolicyTree::decide_lanes(const Node& node, int level, const Observations& o
   }
 }
 
-int PolicyTree::decide(std::span<const double> observation, std::vector<std::uint64_t>* path) const {
+int PolicyTree::decide(std::span<const double> observation, std::vector<std::uint64_t>* path,
+                       std::vector<int>* meta) const {
   const Node* node = &root_;
   for (int l = level();; --l) {
     if (path != nullptr) path->push_back(node->id);
@@ -93,8 +94,21 @@ int PolicyTree::decide(std::span<const double> observation, std::vector<std::uin
     }
     const int action = node->members[winner].action;
     if (l == 0) return action;
+    if (meta != nullptr) meta->push_back(action);
     node = &(*below_)[static_cast<std::size_t>(l - 1)][static_cast<std::size_t>(action)];
   }
+}
+
+std::vector<std::string> PolicyTree::trace_names() const {
+  std::vector<std::string> names;
+  for (int l = level() - 1; l >= 0; --l) names.push_back(fmt::format("level{}_host", l));
+  return names;
+}
+
+void PolicyTree::trace(std::span<const double> observation, std::span<double> out) const {
+  std::vector<int> meta;
+  decide(observation, nullptr, &meta);
+  for (std::size_t i = 0; i < meta.size() && i < out.size(); ++i) out[i] = meta[i];
 }
 
 nlohmann::json node_to_json(const Node& node) {

@@ -68,8 +68,14 @@ class PolicyTree final : public StatelessPolicy {
   int level() const { return static_cast<int>(below_->size()); }
   const Node& root() const { return root_; }
   const FrozenLevels& below() const { return *below_; }
-  // The atomic action of one observation, and the hosts visited on the way (root first), for tests and tracing.
-  int decide(std::span<const double> observation, std::vector<std::uint64_t>* path = nullptr) const;
+  // The atomic action of one observation, and the hosts visited on the way (root first), for tests and tracing;
+  // `meta`: the meta action chosen at each level above 0 (root first), the index of the next host in its level.
+  int decide(std::span<const double> observation, std::vector<std::uint64_t>* path = nullptr,
+             std::vector<int>* meta = nullptr) const;
+  // For a tree of levels 0 … L: "level{L−1}_host" … "level0_host", the index of the host that decides at that level
+  // (champion.dot's node h{l}_{index}). A one-level tree has none.
+  std::vector<std::string> trace_names() const override;
+  void trace(std::span<const double> observation, std::span<double> out) const override;
 
  private:
   void decide_lanes(const Node& node, int level, const Observations& obs, std::span<const int> lanes,

@@ -1,6 +1,7 @@
 #include "neuroevo/trajectory.hpp"
 
 #include <array>
+#include <string>
 #include <vector>
 
 #include <fmt/format.h>
@@ -29,10 +30,24 @@ Table trajectory(const Task& task, const Point& start,
 
 Table policy_trajectory(const Task& task, const Policy& policy, const Point& start) {
   auto controller = policy.controller(1);
-  return trajectory(task, start, [&](const EpisodeBatch& batch, ActionBatch& action) {
+  const std::vector<std::string> names = policy.trace_names();
+  std::vector<std::vector<double>> traced;  // per decision, what decided it (Policy::trace)
+  std::vector<double> observation, values(names.size());
+  Table table = trajectory(task, start, [&](const EpisodeBatch& batch, ActionBatch& action) {
+    if (!names.empty()) {
+      const Observations& obs = batch.observations();
+      observation.resize(static_cast<std::size_t>(obs.cols()));
+      for (Eigen::Index j = 0; j < obs.cols(); ++j) observation[static_cast<std::size_t>(j)] = obs(0, j);
+      policy.trace(observation, values);
+      traced.push_back(values);
+    }
     decide(*controller, batch, action);
     return true;
   });
+  table.columns.insert(table.columns.end(), names.begin(), names.end());
+  for (std::size_t i = 0; i < table.rows.size() && !names.empty(); ++i)
+    table.rows[i].insert(table.rows[i].end(), traced[i].begin(), traced[i].end());
+  return table;
 }
 
 void write_csv(std::ostream& out, const Table& table) {

@@ -21,7 +21,8 @@
 // 6: episode tasks (neuroevo/episode.hpp), Task::observation_bounds, Starts::point_names/coverage_radius/spread,
 //    Task::pictures.
 // 7: Task::goal_is_success_point.
-#define NEUROEVO_PLUGIN_ABI_VERSION 7u
+// 8: Policy::trace_names/trace (what decides a decision, for trajectories).
+#define NEUROEVO_PLUGIN_ABI_VERSION 8u
 
 #define NEUROEVO_PLUGIN(fn)                                                                                 \
   extern "C" __attribute__((visibility("default"))) std::uint32_t neuroevo_plugin_abi_version() {           \

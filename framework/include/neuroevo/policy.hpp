@@ -6,6 +6,7 @@
 #include <memory>
 #include <span>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -40,6 +41,11 @@ class Policy {
   virtual std::unique_ptr<Controller> controller(int lanes) const = 0;
   // JSON holding "kind" and everything needed to rebuild the policy with Registry::load_policy.
   virtual nlohmann::json to_json() const = 0;
+  // What decides a decision, for trajectories (champion_trajectory.csv gets one column per name): the names, and the
+  // values for the observation the decision is taken on (a policy tree: the index of the host that decides at each
+  // level below its root). None by default.
+  virtual std::vector<std::string> trace_names() const { return {}; }
+  virtual void trace(std::span<const double> /*observation*/, std::span<double> /*out*/) const {}
 };
 
 // A policy without per-episode state that chooses discrete actions: it only implements `act`.
