@@ -2,6 +2,7 @@
 // populations of SBB and NEAT are the same under every rule), and the errors of a rule a task cannot support.
 #include <gtest/gtest.h>
 
+#include <sstream>
 #include <tuple>
 
 #include "neat/neat.hpp"
@@ -290,4 +291,51 @@ TEST(ChampionRule, BeyondThePaperOptionsDefaultToThePapers) {
   EXPECT_EQ(s.champion.validation_points, 100);
   EXPECT_EQ(s.host_fitness, sbb::Settings::HostFitness::Shared);
   EXPECT_EQ(neat::settings().defaults().champion.rule, ChampionRule::Mean);
+}
+
+TEST(ChampionRule, BeyondOptionsGiveTheSameRunAtAnyThreadCountAndAfterAResume) {
+  test::TempDir dir;
+  auto args = [&](const std::string& config, const std::string& out, const std::string& threads,
+                  const std::vector<std::string>& sets) {
+    std::vector<std::string> a{
+        "run", test::source_path(config).string(), "--out", (dir / out).string(), "--threads", threads, "--quiet"};
+    for (const auto& s : sets) a.insert(a.end(), {"--set", s});
+    return a;
+  };
+  const std::vector<std::string> sbb{"algorithm.generations=4",       "algorithm.levels=2",
+                                     "algorithm.champion=validation", "algorithm.validation_points=30",
+                                     "algorithm.host_fitness=solved", "algorithm.host_population=20",
+                                     "algorithm.host_gap=10",         "algorithm.point_population=12",
+                                     "algorithm.point_gap=3",         "task.max_steps=40"};
+  const std::vector<std::string> neat{
+      "algorithm.generations=5", "algorithm.champion=validation", "algorithm.validation_points=30",
+      "algorithm.population=40", "algorithm.point_population=10", "algorithm.point_gap=2",
+      "task.max_steps=40"};
+  auto without_wall = [](const std::string& csv) {
+    std::istringstream in(csv);
+    std::string line, out;
+    while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+    return out;
+  };
+  for (const auto& [config, sets] : {std::pair{std::string("configs/quick/acrobot_generalization_sbb.yaml"), sbb},
+                                     std::pair{std::string("configs/quick/acrobot_generalization_neat.yaml"), neat}}) {
+    const std::string name = config.find("neat") != std::string::npos ? "neat" : "sbb";
+    ASSERT_EQ(test::run_cli(args(config, name + "-one", "1", sets)).exit_code, 0);
+    ASSERT_EQ(test::run_cli(args(config, name + "-two", "2", sets)).exit_code, 0);
+    auto stopped = args(config, name + "-split", "2", sets);
+    stopped.insert(stopped.end(), {"--stop-after", "3"});
+    ASSERT_EQ(test::run_cli(stopped).exit_code, 130);
+    ASSERT_EQ(test::run_cli({"run", "--resume", (dir / (name + "-split")).string(), "--quiet"}).exit_code, 0);
+    for (const char* other : {"-two", "-split"}) {
+      EXPECT_EQ(without_wall(test::slurp(dir / (name + "-one") / "generations.csv")),
+                without_wall(test::slurp(dir / (name + other) / "generations.csv")))
+          << name << other;
+      EXPECT_EQ(test::slurp(dir / (name + "-one") / "champion.json"),
+                test::slurp(dir / (name + other) / "champion.json"))
+          << name << other;
+      EXPECT_EQ(test::slurp(dir / (name + "-one") / "champion_test.csv"),
+                test::slurp(dir / (name + other) / "champion_test.csv"))
+          << name << other;
+    }
+  }
 }

@@ -475,7 +475,7 @@ bool Sbb::continue_from(const Params& previous) {
   // names the champion.
   const bool more_levels = params_.get_int("levels") > previous.get_int("levels");
   for (const auto& [key, value] : params_.values()) {
-    if (key == "levels" || key == "stop_when_solved" || key == "champion") continue;
+    if (key == "levels" || key == "stop_when_solved" || key == "champion" || key == "validation_points") continue;
     if (more_levels && (key == "points_per_level" || key == "freeze_champion")) continue;
     if (previous.values().at(key) != value) return false;
   }
