@@ -37,8 +37,8 @@ struct Settings {
   double bid_epsilon;      // bids closer than this count as equal
   bool prune;              // remove members that never won a bid (at size ω; from every host at a level's end)
   bool freeze_champion;    // the level's champion joins the frozen hosts when selection removed it
-  // Beyond the paper (docs/decisions.md, issue 23), the paper's by default: how the champion is named, and what
-  // selection ranks hosts by.
+  // Options beyond the paper (docs/decisions.md, "Beyond the paper"), the paper's by default: how the champion is
+  // named, and what selection ranks hosts by.
   ChampionChoice champion;
   enum class HostFitness { Shared, Solved } host_fitness;
 };
