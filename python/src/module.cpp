@@ -427,6 +427,18 @@ PYBIND11_MODULE(_core, m) {
             return PyController{p.policy, p.policy->controller(lanes), p.space(std::move(low), std::move(high)), lanes};
           },
           py::arg("lanes"), py::arg("low") = py::none(), py::arg("high") = py::none())
+      .def_property_readonly("trace_names", [](const PyPolicy& p) { return p.policy->trace_names(); })
+      .def(
+          "trace",
+          [](const PyPolicy& p, const std::vector<double>& observation) {
+            if (static_cast<int>(observation.size()) != p.policy->observation_size())
+              throw UsageError(
+                  fmt::format("trace: expected {} values, got {}", p.policy->observation_size(), observation.size()));
+            std::vector<double> out(p.policy->trace_names().size());
+            p.policy->trace(observation, out);
+            return out;
+          },
+          py::arg("observation"))
       .def("to_json", [](const PyPolicy& p) { return to_python(p.policy->to_json()); });
 
   m.def(

@@ -5,6 +5,7 @@ Run by CTest (Python.Package) with PYTHONPATH holding build/python and this fold
 naming the build's executable.
 """
 import copy
+import csv
 import json
 import os
 import pathlib
@@ -20,6 +21,7 @@ import gym_envs
 import neuroevo
 
 HERE = pathlib.Path(__file__).resolve().parent
+ROOT = HERE.parents[1]
 TEST_SEED_BASE = 2**30
 
 try:
@@ -114,6 +116,19 @@ class PackageTest(unittest.TestCase):
         self.assertEqual(batch.shape, (5,))
         with self.assertRaisesRegex(neuroevo.UsageError, "4 values"):
             policy.act(np.zeros((2, 3)))
+
+    def test_a_policy_tree_names_the_host_that_decides(self):
+        neuroevo.run(str(ROOT / "configs/quick/acrobot_swingup_hsbb.yaml"), out=self.dir / "tree", quiet=True)
+        policy = neuroevo.load_policy(self.dir / "tree" / "champion.json")
+        self.assertEqual(policy.trace_names, ["level0_host"])
+        rows = list(csv.DictReader(open(self.dir / "tree" / "champion_trajectory.csv")))
+        # Row t holds the state after decision t and the host that took decision t: the host of decision t + 1 is the
+        # trace of row t's state.
+        for before, after in zip(rows, rows[1:]):
+            state = [float(before[k]) for k in ("theta1", "theta2", "dtheta1", "dtheta2")]
+            self.assertEqual(policy.trace(state), [float(after["level0_host"])])
+        with self.assertRaisesRegex(neuroevo.UsageError, "4 values"):
+            policy.trace([0.0])
 
     def test_a_vector_environment_plays_the_same_episodes(self):
         single = neuroevo.run(cartpole_config(), out=self.dir / "single", quiet=True)["summary"]
