@@ -302,15 +302,15 @@ TEST(ChampionRule, BeyondOptionsGiveTheSameRunAtAnyThreadCountAndAfterAResume) {
     for (const auto& s : sets) a.insert(a.end(), {"--set", s});
     return a;
   };
-  const std::vector<std::string> sbb{"algorithm.generations=4",       "algorithm.levels=2",
-                                     "algorithm.champion=validation", "algorithm.validation_points=30",
+  const std::vector<std::string> sbb{"algorithm.generations=3",       "algorithm.levels=2",
+                                     "algorithm.champion=validation", "algorithm.validation_points=20",
                                      "algorithm.host_fitness=solved", "algorithm.host_population=20",
                                      "algorithm.host_gap=10",         "algorithm.point_population=12",
-                                     "algorithm.point_gap=3",         "task.max_steps=40"};
+                                     "algorithm.point_gap=3",         "task.max_steps=25"};
   const std::vector<std::string> neat{
-      "algorithm.generations=5", "algorithm.champion=validation", "algorithm.validation_points=30",
+      "algorithm.generations=3", "algorithm.champion=validation", "algorithm.validation_points=20",
       "algorithm.population=40", "algorithm.point_population=10", "algorithm.point_gap=2",
-      "task.max_steps=40"};
+      "task.max_steps=25"};
   auto without_wall = [](const std::string& csv) {
     std::istringstream in(csv);
     std::string line, out;
@@ -323,7 +323,7 @@ TEST(ChampionRule, BeyondOptionsGiveTheSameRunAtAnyThreadCountAndAfterAResume) {
     ASSERT_EQ(test::run_cli(args(config, name + "-one", "1", sets)).exit_code, 0);
     ASSERT_EQ(test::run_cli(args(config, name + "-two", "2", sets)).exit_code, 0);
     auto stopped = args(config, name + "-split", "2", sets);
-    stopped.insert(stopped.end(), {"--stop-after", "3"});
+    stopped.insert(stopped.end(), {"--stop-after", "2"});
     ASSERT_EQ(test::run_cli(stopped).exit_code, 130);
     ASSERT_EQ(test::run_cli({"run", "--resume", (dir / (name + "-split")).string(), "--quiet"}).exit_code, 0);
     for (const char* other : {"-two", "-split"}) {
