@@ -2,7 +2,9 @@
 // the variation loops' probabilities, policy trees and frozen levels.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "neuroevo/errors.hpp"
@@ -335,7 +337,22 @@ TEST(HierarchicalSbb, FrozenLevelsStayBitIdenticalAndRouteDecisions) {
     EXPECT_EQ(h.frozen()[0].at(static_cast<std::size_t>(row.back())).id, path[1]);
     batch->step(test::discrete_actions(task->action_space(), {a}));
   }
+  // decided_by: per start, the host that took most of the episode's decisions and how many hosts took one.
+  const std::vector<Point> starts{start, Point{{0.5}}, Point{{2.5}}};
+  const Table decided = decided_by(*task, tree, starts);
+  ASSERT_EQ(decided.columns, (std::vector<std::string>{"level0_host", "level0_hosts"}));
+  ASSERT_EQ(decided.rows.size(), starts.size());
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    std::map<double, int> taken;
+    for (const auto& row : policy_trajectory(*task, tree, starts[k]).rows) ++taken[row.back()];
+    const auto most =
+        std::max_element(taken.begin(), taken.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+    EXPECT_EQ(decided.rows[k][0], most->first) << k;
+    EXPECT_EQ(decided.rows[k][1], static_cast<double>(taken.size())) << k;
+  }
   EXPECT_EQ(PolicyTree(std::make_shared<FrozenLevels>(), h.frozen()[0][0], 4, 3).trace_names().size(), 0u);
+  EXPECT_TRUE(
+      decided_by(*task, PolicyTree(std::make_shared<FrozenLevels>(), h.frozen()[0][0], 4, 3), starts).columns.empty());
   EXPECT_EQ(policy_trajectory(*task, PolicyTree(std::make_shared<FrozenLevels>(), h.frozen()[0][0], 4, 3), start)
                 .columns.back(),
             "in_capture_region");

@@ -1,6 +1,8 @@
 #include "neuroevo/trajectory.hpp"
 
 #include <array>
+#include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -47,6 +49,39 @@ Table policy_trajectory(const Task& task, const Policy& policy, const Point& sta
   table.columns.insert(table.columns.end(), names.begin(), names.end());
   for (std::size_t i = 0; i < table.rows.size() && !names.empty(); ++i)
     table.rows[i].insert(table.rows[i].end(), traced[i].begin(), traced[i].end());
+  return table;
+}
+
+Table decided_by(const Task& task, const Policy& policy, std::span<const Point> starts) {
+  const std::vector<std::string> names = policy.trace_names();
+  Table table;
+  for (const auto& n : names) {
+    table.columns.push_back(n);
+    table.columns.push_back(n + "s");
+  }
+  if (names.empty()) {
+    table.rows.resize(starts.size());
+    return table;
+  }
+  for (const Point& start : starts) {
+    const Table t = policy_trajectory(task, policy, start);
+    std::vector<double> row;
+    for (std::size_t j = 0; j < names.size(); ++j) {
+      const std::size_t column = t.columns.size() - names.size() + j;
+      std::map<double, int> decisions;
+      for (const auto& r : t.rows) ++decisions[r[column]];
+      double most = std::numeric_limits<double>::quiet_NaN();
+      int count = 0;
+      for (const auto& [value, n] : decisions)
+        if (n > count) {
+          most = value;
+          count = n;
+        }
+      row.push_back(most);
+      row.push_back(static_cast<double>(decisions.size()));
+    }
+    table.rows.push_back(std::move(row));
+  }
   return table;
 }
 

@@ -389,6 +389,9 @@ class SingleRun {
     names.resize(width);
     Table table{names, {}};
     for (const char* c : {"counts", "solved", "steps", "fitness"}) table.columns.emplace_back(c);
+    // A policy tree also says which lower host took most of each episode's decisions (trajectory.hpp, decided_by).
+    const Table decided = decided_by(*task_, algorithm_->champion(), tests_.points);
+    table.columns.insert(table.columns.end(), decided.columns.begin(), decided.columns.end());
     int solved = 0;
     for (std::size_t k = 0; k < tests_.points.size(); ++k) {
       std::vector<double> row(width, std::numeric_limits<double>::quiet_NaN());
@@ -396,6 +399,7 @@ class SingleRun {
       const Outcome& o = outcomes[k];
       row.insert(row.end(), {static_cast<double>(tests_.counts[k]), o.solved ? 1.0 : 0.0, static_cast<double>(o.steps),
                              o.fitness});
+      row.insert(row.end(), decided.rows[k].begin(), decided.rows[k].end());
       table.rows.push_back(std::move(row));
       solved += o.solved ? 1 : 0;
     }

@@ -3,6 +3,7 @@
 // decision holding the state after it (`step` = decisions taken, from 1), until the episode ends or the chooser stops.
 #include <functional>
 #include <ostream>
+#include <span>
 
 #include "neuroevo/policy.hpp"
 #include "neuroevo/task.hpp"
@@ -17,6 +18,12 @@ Table trajectory(const Task& task, const Point& start,
 
 // The same for a policy.
 Table policy_trajectory(const Task& task, const Policy& policy, const Point& start);
+
+// What decided a policy's episodes (Policy::trace), one row per start: for each trace column, the value that took the
+// most decisions of the episode (ties: the smaller value) and how many different values took one, as the columns
+// `<name>` and `<name>s` (a policy tree: `level0_host`, the level-0 host that took most decisions, and
+// `level0_hosts`). No columns for a policy without a trace.
+Table decided_by(const Task& task, const Policy& policy, std::span<const Point> starts);
 
 // A table as CSV: a header line, then one line per row, each number as the shortest text that reads back the same.
 void write_csv(std::ostream& out, const Table& table);
