@@ -119,15 +119,20 @@ void Neat::initialize(RunContext& ctx) {
   }
 }
 
-OutcomeTable Neat::evaluate(RunContext& ctx) {
+OutcomeTable Neat::evaluate(RunContext& ctx, std::span<const IdentifiedPoint> points) {
   std::vector<Candidate> candidates;
   candidates.reserve(population_.size());
   for (const auto& o : population_) candidates.push_back({o.id, o.policy.get()});
-  OutcomeTable table = ctx.evaluator.evaluate(candidates, points_.points());
-  for (std::size_t i = 0; i < population_.size(); ++i) population_[i].fitness = table.mean_fitness(i);
+  OutcomeTable table = ctx.evaluator.evaluate(candidates, points);
   std::vector<std::uint64_t> live;
   for (const auto& o : population_) live.push_back(o.id);
-  ctx.evaluator.retain(live, points_.points());
+  ctx.evaluator.retain(live, points_.points());  // outcomes on other points (validation starts) go too
+  return table;
+}
+
+OutcomeTable Neat::evaluate(RunContext& ctx) {
+  OutcomeTable table = evaluate(ctx, points_.points());
+  for (std::size_t i = 0; i < population_.size(); ++i) population_[i].fitness = table.mean_fitness(i);
   return table;
 }
 
@@ -385,15 +390,9 @@ GenerationReport Neat::run_generation(RunContext& ctx, int generation) {
   }
   std::size_t best = choose_champion(s_.champion.rule, table, points_.points(), ctx.task, fitness);
   if (s_.champion.rule == ChampionRule::Validation && generation + 1 == s_.generations) {
-    std::vector<Candidate> candidates;
-    candidates.reserve(population_.size());
-    for (const auto& o : population_) candidates.push_back({o.id, o.policy.get()});
     const Starts& starts = starts_of(ctx.task, "neat");
     const auto validation = validation_points(starts, s_.champion.validation_points, ctx.seed);
-    best = choose_on_validation(ctx.evaluator.evaluate(candidates, validation), validation, starts, fitness);
-    std::vector<std::uint64_t> live;
-    for (const auto& o : population_) live.push_back(o.id);
-    ctx.evaluator.retain(live, points_.points());  // the validation outcomes go, as after every evaluation
+    best = choose_on_validation(evaluate(ctx, validation), validation, starts, fitness);
   }
   if (s_.stop_when_solved) {
     // The first genome (in population order) with a solved outcome on the success point.

@@ -98,7 +98,10 @@ class Neat final : public Algorithm {
   void mutate(Genome& g, Rng& rng);
   int speciate(const Genome& g);
   std::size_t goal_candidate();
+  // Every genome on the points (sets its fitness), and every genome on `points` (the cache then keeps only the
+  // training points' outcomes).
   OutcomeTable evaluate(RunContext& ctx);
+  OutcomeTable evaluate(RunContext& ctx, std::span<const IdentifiedPoint> points);
 
   Settings s_;
   PointPopulation points_;
