@@ -2,7 +2,6 @@
 // populations of SBB and NEAT are the same under every rule), and the errors of a rule a task cannot support.
 #include <gtest/gtest.h>
 
-#include <sstream>
 #include <tuple>
 
 #include "neat/neat.hpp"
@@ -32,6 +31,16 @@ std::vector<double> means(const OutcomeTable& t) {
 // What the success_point rule compares first, for a policy's episode from the success point.
 std::tuple<bool, int, double> episode_key(const Outcome& o) {
   return {o.solved, o.solved ? -o.steps : 0, o.fitness};
+}
+
+// The champion's episode from the task's success point is at least as good as each of `others`'.
+void expect_best_from_success_point(const Task& task, const Evaluator& ev, const Policy& champion,
+                                    std::vector<const Policy*> others, int generation) {
+  const Point sp = *task.success_point();
+  others.insert(others.begin(), &champion);
+  const auto outcomes = ev.judge(others, std::span<const Point>(&sp, 1));
+  for (std::size_t i = 1; i < outcomes.size(); ++i)
+    EXPECT_GE(episode_key(outcomes[0]), episode_key(outcomes[i])) << "generation " << generation << ", other " << i;
 }
 
 std::unique_ptr<Task> short_swingup() {
@@ -96,17 +105,14 @@ TEST(ChampionRule, SbbRunsTheSamePopulationsAndNamesTheBestSwingUp) {
     for (const auto& h : s.hosts()) hosts.push_back(h.members);
     hosts_by_mean.push_back(hosts);
   });
-  const Point sp = *task->success_point();
   run("success_point", [&](int g, const sbb::Sbb& s, const Evaluator& ev) {
     std::vector<std::vector<std::uint64_t>> hosts;
     for (const auto& h : s.hosts()) hosts.push_back(h.members);
     EXPECT_EQ(hosts, hosts_by_mean[static_cast<std::size_t>(g)]) << "generation " << g;
     // The champion's episode from the hanging start is at least as good as every surviving host's.
-    std::vector<const Policy*> policies{&s.champion()};
-    for (const auto& h : s.hosts()) policies.push_back(h.policy.get());
-    const auto outcomes = ev.judge(policies, std::span<const Point>(&sp, 1));
-    for (std::size_t i = 1; i < outcomes.size(); ++i)
-      EXPECT_GE(episode_key(outcomes[0]), episode_key(outcomes[i])) << "generation " << g << ", host " << i;
+    std::vector<const Policy*> hosts_now;
+    for (const auto& h : s.hosts()) hosts_now.push_back(h.policy.get());
+    expect_best_from_success_point(*task, ev, s.champion(), hosts_now, g);
   });
 }
 
@@ -151,7 +157,6 @@ TEST(ChampionRule, NeatRunsTheSamePopulationsAndNamesTheBestSwingUp) {
     Evaluator ev(*task, 2);
     RunContext ctx{*task, ev, 7};
     neat.initialize(ctx);
-    const Point sp = *task->success_point();
     for (int g = 0; g < 6; ++g) {
       neat.run_generation(ctx, g);
       std::vector<std::pair<std::uint64_t, double>> genomes;
@@ -161,11 +166,9 @@ TEST(ChampionRule, NeatRunsTheSamePopulationsAndNamesTheBestSwingUp) {
         continue;
       }
       EXPECT_EQ(genomes, by_mean[static_cast<std::size_t>(g)]) << "generation " << g;
-      std::vector<const Policy*> policies{&neat.champion()};
-      for (const auto& o : neat.organisms()) policies.push_back(o.policy.get());
-      const auto outcomes = ev.judge(policies, std::span<const Point>(&sp, 1));
-      for (std::size_t i = 1; i < outcomes.size(); ++i)
-        EXPECT_GE(episode_key(outcomes[0]), episode_key(outcomes[i])) << "generation " << g << ", genome " << i;
+      std::vector<const Policy*> genomes_now;
+      for (const auto& o : neat.organisms()) genomes_now.push_back(o.policy.get());
+      expect_best_from_success_point(*task, ev, neat.champion(), genomes_now, g);
     }
   };
   run("mean", true);
@@ -311,12 +314,6 @@ TEST(ChampionRule, BeyondOptionsGiveTheSameRunAtAnyThreadCountAndAfterAResume) {
       "algorithm.generations=3", "algorithm.champion=validation", "algorithm.validation_points=20",
       "algorithm.population=40", "algorithm.point_population=10", "algorithm.point_gap=2",
       "task.max_steps=25"};
-  auto without_wall = [](const std::string& csv) {
-    std::istringstream in(csv);
-    std::string line, out;
-    while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
-    return out;
-  };
   for (const auto& [config, sets] : {std::pair{std::string("configs/quick/acrobot_generalization_sbb.yaml"), sbb},
                                      std::pair{std::string("configs/quick/acrobot_generalization_neat.yaml"), neat}}) {
     const std::string name = config.find("neat") != std::string::npos ? "neat" : "sbb";
@@ -327,8 +324,8 @@ TEST(ChampionRule, BeyondOptionsGiveTheSameRunAtAnyThreadCountAndAfterAResume) {
     ASSERT_EQ(test::run_cli(stopped).exit_code, 130);
     ASSERT_EQ(test::run_cli({"run", "--resume", (dir / (name + "-split")).string(), "--quiet"}).exit_code, 0);
     for (const char* other : {"-two", "-split"}) {
-      EXPECT_EQ(without_wall(test::slurp(dir / (name + "-one") / "generations.csv")),
-                without_wall(test::slurp(dir / (name + other) / "generations.csv")))
+      EXPECT_EQ(test::generations_without_wall(dir / (name + "-one") / "generations.csv"),
+                test::generations_without_wall(dir / (name + other) / "generations.csv"))
           << name << other;
       EXPECT_EQ(test::slurp(dir / (name + "-one") / "champion.json"),
                 test::slurp(dir / (name + other) / "champion.json"))

@@ -406,14 +406,8 @@ TEST(CodeFamily, AllMechanismsGiveTheSameRunAtAnyThreadCount) {
   };
   run("one", "1");
   run("two", "2");
-  auto without_wall = [](const std::string& csv) {
-    std::istringstream in(csv);
-    std::string line, out;
-    while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
-    return out;
-  };
-  EXPECT_EQ(without_wall(test::slurp(dir / "one" / "generations.csv")),
-            without_wall(test::slurp(dir / "two" / "generations.csv")));
+  EXPECT_EQ(test::generations_without_wall(dir / "one" / "generations.csv"),
+            test::generations_without_wall(dir / "two" / "generations.csv"));
   EXPECT_EQ(test::slurp(dir / "one" / "champion.json"), test::slurp(dir / "two" / "champion.json"));
   EXPECT_EQ(test::slurp(dir / "one" / "population_test.csv"), test::slurp(dir / "two" / "population_test.csv"));
 }

@@ -40,6 +40,13 @@ std::string slurp(const std::filesystem::path& file) {
   return ss.str();
 }
 
+std::string generations_without_wall(const std::filesystem::path& file) {
+  std::istringstream in(slurp(file));
+  std::string line, out;
+  while (std::getline(in, line)) out += line.substr(0, line.rfind(',')) + "\n";
+  return out;
+}
+
 std::size_t csv_rows(const std::filesystem::path& file) {
   std::istringstream in(slurp(file));
   std::size_t n = 0;

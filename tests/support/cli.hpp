@@ -58,6 +58,8 @@ class TempDir {
 };
 
 std::string slurp(const std::filesystem::path& file);
+// generations.csv without its last column (wall_seconds), which legitimately differs between identical runs.
+std::string generations_without_wall(const std::filesystem::path& file);
 // The data rows of a CSV file (its lines less the header; 0 for a missing or empty file).
 std::size_t csv_rows(const std::filesystem::path& file);
 nlohmann::json read_json_file(const std::filesystem::path& file);
