@@ -33,6 +33,7 @@ add_library(neuroevo_host STATIC
   host/src/config.cpp
   host/src/discretize.cpp
   host/src/io.cpp
+  host/src/islands.cpp
   host/src/runner.cpp
   host/src/study.cpp
 )

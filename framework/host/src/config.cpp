@@ -1,6 +1,8 @@
 #include "neuroevo/host/config.hpp"
 
 #include <set>
+#include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
@@ -105,7 +107,21 @@ SettingsSchema<ExperimentSettings> make_experiment_settings() {
       .integer("progress_every", &E::progress_every, 10, 1, 1000000,
                "Without a terminal, print a progress line every this many generations.")
       .integer("batch_width", &E::batch_width, 64, 1, 4096,
-               "Episodes advanced in lockstep per batch. Never changes a result.");
+               "Episodes advanced in lockstep per batch. Never changes a result.")
+      .integer("islands", member(&E::islands, &IslandSettings::count), 1, 1, 64,
+               "Independent populations of the algorithm run one after another in one run, each for the "
+               "algorithm's full generations (so K islands cost K runs); the champion is named among theirs "
+               "(island_champion). 1: the algorithm alone (the paper).")
+      .choice("island_champion", member(&E::islands, &IslandSettings::champion), "fitness",
+              std::vector<std::pair<std::string, IslandChampion>>{{"fitness", IslandChampion::Fitness},
+                                                                  {"success_point", IslandChampion::SuccessPoint},
+                                                                  {"validation", IslandChampion::Validation}},
+              "islands > 1: how the run's champion is named among the island champions: fitness (each island's "
+              "champion fitness), success_point (the best episode from the task's success point) or validation "
+              "(the most validation starts solved; never the test set).")
+      .integer("island_validation_points", member(&E::islands, &IslandSettings::validation_points), 100, 1, 100000,
+               "island_champion: validation: starts of the task's initial routine each island champion plays "
+               "(counted evaluations).");
   return s;
 }
 
@@ -208,6 +224,14 @@ std::unique_ptr<Task> make_task(const ResolvedExperiment& resolved, const Regist
   auto task = registry.task(resolved.task_name).create(resolved.task);
   if (resolved.action_levels == 0) return task;
   return std::make_unique<DiscretizedTask>(std::move(task), resolved.action_levels);
+}
+
+std::unique_ptr<Algorithm> make_algorithm(const ResolvedExperiment& resolved, const Registry& registry) {
+  const AlgorithmEntry& entry = registry.algorithm(resolved.algorithm_name);
+  const IslandSettings islands = resolved.settings().islands;
+  if (islands.count == 1) return entry.create(resolved.algorithm);
+  return std::make_unique<Islands>(islands,
+                                   [create = entry.create, params = resolved.algorithm] { return create(params); });
 }
 
 namespace {

@@ -141,8 +141,7 @@ void check_continuation(const ResolvedExperiment& previous, const ResolvedExperi
     }
   }
   const bool same_keys = keys(previous.algorithm) == keys(next.algorithm);
-  const bool accepted =
-      same_keys && registry.algorithm(next.algorithm_name).create(next.algorithm)->continue_from(previous.algorithm);
+  const bool accepted = same_keys && make_algorithm(next, registry)->continue_from(previous.algorithm);
   if (!differ.empty() || !accepted)
     throw UsageError(fmt::format(
         "{}: a run of algorithm '{}' cannot start from this run of '{}': {} (it must be the same experiment, with "
@@ -167,7 +166,7 @@ class SingleRun {
         observer_(observer),
         stop_(stop),
         task_(make_task(resolved_, registry)),
-        algorithm_(registry.algorithm(resolved_.algorithm_name).create(resolved_.algorithm)),
+        algorithm_(make_algorithm(resolved_, registry)),
         evaluator_(*task_, cluster != nullptr ? cluster->threads(settings_.threads) : settings_.threads,
                    settings_.batch_width),
         ctx_{*task_, evaluator_, settings_.seed},
@@ -670,7 +669,7 @@ ExperimentPlan plan_experiment(const RunOptions& options, const Registry& regist
   // a parameter combination or a task the algorithm rejects fails here, with the output folder untouched.
   {
     auto task = make_task(plan.config, registry);
-    auto algorithm = registry.algorithm(plan.config.algorithm_name).create(plan.config.algorithm);
+    auto algorithm = make_algorithm(plan.config, registry);
     Evaluator trial(*task, 1);
     RunContext ctx{*task, trial, plan.config.settings().seed};
     algorithm->initialize(ctx);

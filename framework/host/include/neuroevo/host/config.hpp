@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "neuroevo/host/islands.hpp"
 #include "neuroevo/params.hpp"
 #include "neuroevo/registry.hpp"
 #include "neuroevo/settings.hpp"
@@ -47,6 +48,7 @@ struct ExperimentSettings {
   int points_every;
   int progress_every;
   int batch_width;
+  IslandSettings islands;  // islands, island_champion, island_validation_points (islands.hpp)
 };
 const SettingsSchema<ExperimentSettings>& experiment_settings();
 inline const ParamSchema& experiment_schema() {
@@ -75,6 +77,9 @@ ResolvedExperiment resolve_task(const ExperimentConfig& config, const Registry& 
 
 // The task of a resolved experiment, behind the discretization adapter when action_levels is set.
 std::unique_ptr<Task> make_task(const ResolvedExperiment& resolved, const Registry& registry);
+
+// The algorithm of a resolved experiment: the algorithm plug-in's, or `experiment.islands` of them (islands.hpp).
+std::unique_ptr<Algorithm> make_algorithm(const ResolvedExperiment& resolved, const Registry& registry);
 
 // The fully resolved config as YAML (every key, defaults included); loading it again gives the same experiment.
 std::string to_yaml(const ResolvedExperiment& resolved);
