@@ -1,6 +1,7 @@
 #include "commands.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -134,7 +135,7 @@ int simulate_command(const Registry& registry, const std::string& task_name, con
 }
 
 int evaluate_command(const Registry& registry, const std::filesystem::path& champion_file, const std::string& task_name,
-                     const std::vector<std::string>& sets, std::ostream& out) {
+                     const std::vector<std::string>& sets, const std::string& trajectory, std::ostream& out) {
   const auto task = make_task(registry, task_name, sets);
   const nlohmann::json j = read_json(champion_file, "champion policy");
   std::unique_ptr<Policy> policy;
@@ -148,15 +149,29 @@ int evaluate_command(const Registry& registry, const std::filesystem::path& cham
     throw UsageError(fmt::format("{}: the policy takes {} observations and has {} actions; task '{}' has {} and {}",
                                  champion_file.string(), policy->observation_size(), policy->action_count(), task_name,
                                  task->observation_size(), space.describe()));
+  if (!trajectory.empty()) {
+    if (task->starts() == nullptr)
+      throw UsageError(fmt::format("evaluate --trajectory: task '{}' has no start points", task_name));
+    write_csv(out, policy_trajectory(*task, *policy, task->starts()->parse_point(trajectory)));
+    return 0;
+  }
   const auto points = default_points(*task);
   const auto outcomes = run_episodes(*task, *policy, points);
+  // A policy tree also says which lower host took most of each episode's decisions (trajectory.hpp, decided_by).
+  const Table decided = decided_by(*task, *policy, points);
   nlohmann::json tests = nlohmann::json::array();
   int solved = 0;
   for (std::size_t k = 0; k < points.size(); ++k) {
-    tests.push_back({{"start", points[k].values},
-                     {"solved", outcomes[k].solved},
-                     {"steps", outcomes[k].steps},
-                     {"fitness", outcomes[k].fitness}});
+    nlohmann::json test{{"start", points[k].values},
+                        {"solved", outcomes[k].solved},
+                        {"steps", outcomes[k].steps},
+                        {"fitness", outcomes[k].fitness}};
+    if (task->starts() != nullptr) test["counts"] = task->starts()->test_point_counts(points[k]);
+    for (std::size_t c = 0; c < decided.columns.size(); ++c) {  // host indices and counts: whole numbers
+      const double v = decided.rows[k][c];
+      test[decided.columns[c]] = std::isfinite(v) ? nlohmann::json(std::llround(v)) : nlohmann::json();
+    }
+    tests.push_back(std::move(test));
     solved += outcomes[k].solved ? 1 : 0;
   }
   nlohmann::json result = {

@@ -179,6 +179,11 @@ int run_cli(int argc, char** argv, neuroevo::Registry& registry, neuroevo::Clust
   evaluate->add_option("CHAMPION", eval_file, "A champion.json")->required();
   evaluate->add_option("--task", eval_task, "Task name")->required();
   evaluate->add_option("--set", eval_sets, "Task parameter KEY=VALUE (repeatable)");
+  std::string eval_trajectory;
+  evaluate->add_option(
+      "--trajectory", eval_trajectory,
+      "Print the policy's episode from this start point as CSV instead (Acrobot: θ1, or θ1,θ2,θ̇1,θ̇2; a "
+      "policy tree's columns name the deciding host at each level)");
 
   try {
     app.parse(argc, argv);
@@ -215,7 +220,8 @@ int run_cli(int argc, char** argv, neuroevo::Registry& registry, neuroevo::Clust
   if (app.got_subcommand("describe")) return describe_command(registry, describe_name, std::cout);
   if (app.got_subcommand("simulate"))
     return simulate_command(registry, sim_task, sim_sets, sim_start, sim_actions, std::cout);
-  if (app.got_subcommand("evaluate")) return evaluate_command(registry, eval_file, eval_task, eval_sets, std::cout);
+  if (app.got_subcommand("evaluate"))
+    return evaluate_command(registry, eval_file, eval_task, eval_sets, eval_trajectory, std::cout);
 
   if (app.got_subcommand("study")) {
     if ((study_analyze_opt->count() > 0) == !study_file.empty())

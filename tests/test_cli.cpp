@@ -10,6 +10,7 @@
 #include "support/cli.hpp"
 #include "support/registry.hpp"
 
+using neuroevo::test::read_json_file;
 using neuroevo::test::run_cli;
 using neuroevo::test::TempDir;
 
@@ -91,6 +92,45 @@ TEST(Cli, EvaluateRunsASavedPolicyOnTheTestSet) {
   EXPECT_EQ(j.at("solved"), j.at("test_solved"));
   EXPECT_GE(j.at("solved").get<int>(), 1);
   EXPECT_LE(j.at("solved").get<int>(), 19);
+}
+
+TEST(Cli, EvaluateNamesThePolicyTreesDecidingHostsAndPrintsATrajectory) {
+  // The golden quick two-level swing-up's champion: 81 decisions from the hanging start (its summary.json).
+  const auto tree = neuroevo::test::source_path("tests/data/golden/quick/acrobot_swingup_hsbb/champion.json").string();
+  const auto hosts = read_json_file(tree).at("levels").at(0).size();
+  auto r = run_cli({"evaluate", tree, "--task", "acrobot_swingup", "--set", "lc=0.5"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("swing_up_steps"), 81);
+  int counted = 0;
+  for (const auto& t : j.at("test_points")) {
+    counted += t.at("counts").get<bool>() ? 1 : 0;
+    EXPECT_LT(t.at("level0_host").get<std::size_t>(), hosts);
+    EXPECT_GE(t.at("level0_hosts").get<int>(), 1);
+  }
+  EXPECT_EQ(counted, j.at("test_counted").get<int>());
+
+  r = run_cli({"evaluate", tree, "--task", "acrobot_swingup", "--set", "lc=0.5", "--trajectory", "4.71238898038469"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream csv(r.out);
+  std::string header, line, last;
+  std::getline(csv, header);
+  EXPECT_TRUE(header.starts_with("step,theta1,")) << header;
+  EXPECT_TRUE(header.ends_with(",in_capture_region,level0_host")) << header;
+  int decisions = 0;
+  while (std::getline(csv, line)) {
+    ++decisions;
+    last = line;
+    EXPECT_LT(std::stoul(line.substr(line.rfind(',') + 1)), hosts) << line;
+  }
+  EXPECT_EQ(decisions, 81);
+  EXPECT_TRUE(last.ends_with(",1," + last.substr(last.rfind(',') + 1))) << last;  // in the capture region at the end
+
+  r = run_cli({"evaluate", tree, "--task", "xor", "--trajectory", "0"});
+  EXPECT_EQ(r.exit_code, 2);
+  r = run_cli({"evaluate", tree, "--task", "acrobot_swingup", "--trajectory", "up"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("'up'"), std::string::npos) << r.err;
 }
 
 TEST(Cli, EvaluateRejectsBadPolicyFiles) {

@@ -13,7 +13,11 @@ from neuroevo.analysis.tables import read_numbers as read_csv  # noqa: E402  (ru
 
 
 def draw(run, out, task):
-    rows = read_csv(run / "champion_trajectory.csv")
+    draw_trajectory(read_csv(run / "champion_trajectory.csv"), out, "champion from the hanging start")
+
+
+def draw_trajectory(rows, out, title):
+    """One episode's picture from its trajectory rows (champion_trajectory.csv, or `neuroevo evaluate --trajectory`)."""
     steps = [r["step"] for r in rows]
     levels = sorted((c for c in (rows[0] if rows else {}) if c.startswith("level") and c.endswith("_host")),
                     reverse=True)
@@ -49,7 +53,7 @@ def draw(run, out, task):
     else:
         a2.set_xlabel("decision")
     done = rows and rows[-1]["in_capture_region"] == 1
-    a1.set_title(f"champion from the hanging start: {'capture region at step ' + str(int(steps[-1])) if done else 'not captured'}")
+    a1.set_title(f"{title}: {'capture region at step ' + str(int(steps[-1])) if done else 'not captured'}")
     fig.tight_layout()
     fig.savefig(out, dpi=110)
     plt.close(fig)

@@ -1,0 +1,164 @@
+#!/usr/bin/python3
+"""What a policy tree's hosts do alone and together: does the tree combine them?
+
+    /usr/bin/python3 scripts/combining.py CHAMPION CONFIG --out FOLDER [--neuroevo build/bin/neuroevo]
+
+CHAMPION is a policy tree's champion.json (or champion.json.gz) and CONFIG the run's config.yaml (its task section
+names the task and every task parameter). The script asks `neuroevo evaluate` for the tree's outcome on every test
+start and the host of the level below the root that took most of each episode's decisions (`level<l>_host`), then
+plays every host the tree used that way alone (the host as the root of a tree of the levels below it; its indices
+are those of champion.dot, h<l>_<index>). It writes to FOLDER:
+  combining.json   per host the root can hand decisions to: the counted test starts where it took most decisions, how many of those the tree solves, how
+                   many counted starts it solves alone (and in its own region); the tree's count, the union of the
+                   hosts' counts alone, and the starts the tree solves that no host it uses solves alone;
+  regions.png      the counted test starts by θ1: the tree's deciding host and outcome, and each host alone;
+  trajectory.png   the tree's episode from the start, among those no host solves alone, where the deciding host
+                   changes most often (the Acrobot's trajectory picture, deciding host marked at every decision);
+  policy_tree.png  champion.dot drawn by Graphviz's dot, when CHAMPION has one beside it and dot is installed.
+"""
+import argparse
+import collections
+import gzip
+import json
+import pathlib
+import shutil
+import subprocess
+import sys
+import tempfile
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import yaml  # noqa: E402
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "python"))
+sys.path.insert(0, str(ROOT / "scripts" / "pictures"))
+from acrobot_pictures import draw_trajectory  # noqa: E402
+from neuroevo.analysis.tables import read_numbers  # noqa: E402
+
+
+def task_arguments(config):
+    task = yaml.safe_load(pathlib.Path(config).read_text())["task"]
+    sets = []
+    for key, value in task.items():
+        if key == "name":
+            continue
+        text = ("true" if value else "false") if isinstance(value, bool) else str(value)
+        sets += ["--set", f"{key}={text}"]
+    return ["--task", task["name"]] + sets
+
+
+def evaluate(neuroevo, policy, task_args, trajectory=None):
+    args = [neuroevo, "evaluate", str(policy)] + task_args
+    if trajectory is not None:
+        args += ["--trajectory", trajectory]
+    out = subprocess.run(args, capture_output=True, text=True)
+    if out.returncode != 0:
+        sys.exit(f"combining.py: {' '.join(args)} failed: {out.stderr.strip()}")
+    return out.stdout if trajectory is not None else json.loads(out.stdout)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("champion")
+    ap.add_argument("config")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--neuroevo", default=str(ROOT / "build" / "bin" / "neuroevo"))
+    a = ap.parse_args()
+    out = pathlib.Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    champion_path = pathlib.Path(a.champion)
+    opener = gzip.open if champion_path.suffix == ".gz" else open
+    with opener(champion_path, "rt") as f:
+        tree = json.load(f)
+    if tree.get("kind") != "sbb_policy_tree" or not tree.get("levels"):
+        sys.exit(f"combining.py: {champion_path} is not a policy tree with a level below its root")
+    level = len(tree["levels"]) - 1  # the level just below the root
+    column = f"level{level}_host"
+    task_args = task_arguments(a.config)
+    work = pathlib.Path(tempfile.mkdtemp(prefix="combining-"))
+    try:
+        whole = work / "tree.json"
+        whole.write_text(json.dumps(tree))
+        points = evaluate(a.neuroevo, whole, task_args)["test_points"]
+        counted = [k for k, p in enumerate(points) if p.get("counts", True)]
+        counted_set = set(counted)
+        solved = {k for k in counted if points[k]["solved"]}
+        decides = collections.defaultdict(set)  # counted starts by the host that took most of their decisions
+        for k in counted:
+            decides[points[k][column]].add(k)
+        # Every host the root can hand a decision to (its symbionts' actions), most deciding first.
+        used = sorted({s["action"] for s in tree["root"]["symbionts"]}, key=lambda h: (-len(decides.get(h, ())), h))
+        alone = {}
+        for host in used:
+            part = dict(tree, levels=tree["levels"][:level], root=tree["levels"][level][host])
+            file = work / f"host{host}.json"
+            file.write_text(json.dumps(part))
+            alone[host] = {k for k, p in enumerate(evaluate(a.neuroevo, file, task_args)["test_points"])
+                           if k in counted_set and p["solved"]}
+        union = set().union(*alone.values())
+        combined = sorted(solved - union)
+        report = {
+            "champion": str(champion_path),
+            "level": level,
+            "counted": len(counted),
+            "tree_solved": len(solved),
+            "tree_episodes_with_several_hosts": sum(1 for k in counted if points[k][column + "s"] > 1),
+            "hosts_alone_union_solved": len(union),
+            "best_host_alone_solved": max(len(s) for s in alone.values()),
+            "solved_by_no_host_alone": len(combined),
+            "hosts": [{"host": h, "decides": len(decides[h]), "tree_solves_there": len(decides[h] & solved),
+                       "alone_solves": len(alone[h]), "alone_solves_there": len(alone[h] & decides[h])}
+                      for h in alone],
+        }
+        # The start the tree solves and no host alone does, with the most changes of deciding host.
+        best = None
+        for k in combined:
+            start = ",".join(repr(v) for v in points[k]["start"])
+            rows_csv = evaluate(a.neuroevo, whole, task_args, trajectory=start)
+            rows_file = work / "trajectory.csv"
+            rows_file.write_text(rows_csv)
+            rows = read_numbers(rows_file)
+            changes = sum(1 for r0, r1 in zip(rows, rows[1:]) if r0[column] != r1[column])
+            if best is None or changes > best[0]:
+                best = (changes, k, start, rows)
+        if best is not None:
+            changes, k, start, rows = best
+            report["trajectory"] = {"start": points[k]["start"], "host_changes": changes, "decisions": len(rows)}
+            draw_trajectory(rows, out / "trajectory.png", f"policy tree from θ1 = {float(start.split(',')[0]):.3f}")
+        (out / "combining.json").write_text(json.dumps(report, indent=2) + "\n")
+        draw_regions(points, counted, solved, decides, alone, column, out / "regions.png")
+        dot = champion_path.with_name("champion.dot")
+        if dot.exists() and shutil.which("dot"):
+            subprocess.run(["dot", "-Tpng", str(dot), "-o", str(out / "policy_tree.png")], check=True)
+    finally:
+        shutil.rmtree(work)
+    print(json.dumps(report, indent=2))
+
+
+def draw_regions(points, counted, solved, decides, alone, column, file):
+    colours = plt.get_cmap("tab10")
+    hosts = list(alone)
+    fig, ax = plt.subplots(figsize=(8, 1.2 + 0.45 * (len(hosts) + 1)))
+    theta = {k: points[k]["start"][0] for k in counted}
+    for n, h in enumerate(hosts):
+        for faint, mine in ((False, sorted(decides[h] & solved)), (True, sorted(decides[h] - solved))):
+            if mine:
+                ax.scatter([theta[k] for k in mine], [0] * len(mine), s=14, marker="s", color=colours(n % 10),
+                           alpha=0.25 if faint else 1.0)
+        got = sorted(alone[h])
+        ax.scatter([theta[k] for k in got], [n + 1] * len(got), s=10, marker="o", color=colours(n % 10))
+    ax.set_yticks(range(len(hosts) + 1), ["tree (deciding host;\nfaint: not solved)"] + [f"h_{h} alone" for h in hosts])
+    ax.invert_yaxis()
+    ax.set_xlabel("θ1 of the test start (rad)")
+    ax.set_title(f"counted test starts solved: tree {len(solved)}, hosts alone {len(set().union(*alone.values()))} "
+                 f"together, best host {max(len(s) for s in alone.values())}")
+    fig.tight_layout()
+    fig.savefig(file, dpi=110)
+    plt.close(fig)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,54 @@
+"""scripts/combining.py on the golden quick two-level swing-up champion: its counts are those `neuroevo evaluate`
+gives for the tree and for each host played alone, and every counted start is decided by one of the root's hosts.
+Needs the executable (NEUROEVO_EXECUTABLE, set by CTest), not the compiled module."""
+
+import json
+import os
+import subprocess
+import tempfile
+import unittest
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+TREE = ROOT / "tests" / "data" / "golden" / "quick" / "acrobot_swingup_hsbb" / "champion.json"
+
+
+def evaluate(exe, policy):
+    out = subprocess.run([exe, "evaluate", str(policy), "--task", "acrobot_swingup", "--set", "lc=0.5"],
+                         capture_output=True, text=True, check=True)
+    return json.loads(out.stdout)
+
+
+@unittest.skipUnless(os.environ.get("NEUROEVO_EXECUTABLE"), "needs the neuroevo executable (NEUROEVO_EXECUTABLE)")
+class Combining(unittest.TestCase):
+    def test_the_counts_are_the_tree_s_and_each_host_s_alone(self):
+        exe = os.environ["NEUROEVO_EXECUTABLE"]
+        with tempfile.TemporaryDirectory() as tmp:
+            tmp = Path(tmp)
+            config = tmp / "config.yaml"
+            config.write_text("task:\n  name: acrobot_swingup\n  lc: 0.5\n  velocity_rule: any\n")
+            done = subprocess.run(["/usr/bin/python3", str(ROOT / "scripts" / "combining.py"), str(TREE), str(config),
+                                   "--out", str(tmp / "out"), "--neuroevo", exe], capture_output=True, text=True)
+            self.assertEqual(done.returncode, 0, done.stderr)
+            report = json.loads((tmp / "out" / "combining.json").read_text())
+            whole = evaluate(exe, TREE)
+            self.assertEqual(report["counted"], whole["test_counted"])
+            self.assertEqual(report["tree_solved"], whole["test_champion_solved"])
+            tree = json.loads(TREE.read_text())
+            root_hosts = sorted({s["action"] for s in tree["root"]["symbionts"]})
+            self.assertEqual(sorted(h["host"] for h in report["hosts"]), root_hosts)
+            self.assertEqual(sum(h["decides"] for h in report["hosts"]), report["counted"])
+            # One host alone, played here without the script: the count the script reports for it.
+            host = report["hosts"][0]
+            part = dict(tree, levels=[], root=tree["levels"][0][host["host"]])
+            (tmp / "part.json").write_text(json.dumps(part))
+            self.assertEqual(host["alone_solves"], evaluate(exe, tmp / "part.json")["test_champion_solved"])
+            self.assertLessEqual(report["solved_by_no_host_alone"], report["tree_solved"])
+            self.assertLessEqual(report["best_host_alone_solved"], report["hosts_alone_union_solved"])
+            self.assertTrue((tmp / "out" / "regions.png").stat().st_size > 0)
+            if report["solved_by_no_host_alone"] > 0:
+                self.assertTrue((tmp / "out" / "trajectory.png").stat().st_size > 0)
+
+
+if __name__ == "__main__":
+    unittest.main()
