@@ -309,7 +309,8 @@ TEST(ChampionRule, BeyondOptionsGiveTheSameRunAtAnyThreadCountAndAfterAResume) {
                                      "algorithm.champion=validation", "algorithm.validation_points=20",
                                      "algorithm.host_fitness=solved", "algorithm.host_population=20",
                                      "algorithm.host_gap=10",         "algorithm.point_population=12",
-                                     "algorithm.point_gap=3",         "task.max_steps=25"};
+                                     "algorithm.point_gap=3",         "task.max_steps=25",
+                                     "algorithm.meta_hold=0"};
   const std::vector<std::string> neat{
       "algorithm.generations=3", "algorithm.champion=validation", "algorithm.validation_points=20",
       "algorithm.population=40", "algorithm.point_population=10", "algorithm.point_gap=2",

@@ -388,6 +388,68 @@ TEST(PolicyTree, JsonRoundTripAndDotDrawing) {
   EXPECT_THROW(test::registry().load_policy(bad), UsageError);
 }
 
+TEST(PolicyTree, AHeldRouteHandsEachEpisodeToOneLevelZeroHost) {
+  // The golden quick two-level swing-up champion, its route held for the whole episode and for 5 decisions.
+  const auto file = test::source_path("tests/data/golden/quick/acrobot_swingup_hsbb/champion.json");
+  const nlohmann::json paper = test::read_json_file(file);
+  const auto task = test::make_task("acrobot_swingup", {{"lc", {"0.5", "t"}}});
+  // The paper's tree from the hanging start changes host along the way; its states are the starts here.
+  const Point hanging = *task->success_point();
+  const Table every = policy_trajectory(*task, PolicyTree::load(paper), hanging);
+  const std::size_t host = every.columns.size() - 1;
+  ASSERT_EQ(every.columns[host], "level0_host");
+  ASSERT_EQ(every.columns[1], "theta1");
+  std::vector<Point> starts;
+  for (std::size_t i = 0; i + 1 < every.rows.size(); i += 3)
+    starts.push_back(Point{{every.rows[i][1], every.rows[i][2], every.rows[i][3], every.rows[i][4]}});
+
+  auto held_json = paper;
+  held_json["meta_hold"] = 0;
+  const PolicyTree held = PolicyTree::load(held_json);
+  EXPECT_EQ(held.meta_hold(), 0);
+  EXPECT_EQ(held.to_json(), held_json);
+  EXPECT_FALSE(PolicyTree::load(paper).to_json().contains("meta_hold"));  // the paper's file, as it always was
+  const auto outcomes = run_episodes(*task, held, starts);
+  const Table decided = decided_by(*task, held, starts);
+  ASSERT_EQ(decided.columns, (std::vector<std::string>{"level0_host", "level0_hosts"}));
+  std::set<int> hosts_used;
+  for (std::size_t k = 0; k < starts.size(); ++k) {
+    EXPECT_EQ(decided.rows[k][1], 1.0) << "start " << k;  // one host takes every decision
+    // That host is the one the root picks on the start's first observation, and the episode is that host's alone.
+    const auto first = task->start(std::span<const Point>(&starts[k], 1))->observations();
+    std::vector<double> obs(first.row(0).data(), first.row(0).data() + first.cols());
+    std::vector<int> meta;
+    held.decide(obs, nullptr, &meta);
+    ASSERT_EQ(meta.size(), 1u);
+    EXPECT_EQ(decided.rows[k][0], meta[0]) << "start " << k;
+    hosts_used.insert(meta[0]);
+    const PolicyTree alone(std::make_shared<const FrozenLevels>(), held.below()[0][static_cast<std::size_t>(meta[0])],
+                           held.observation_size(), held.action_count());
+    EXPECT_EQ(run_episodes(*task, alone, std::span<const Point>(&starts[k], 1)).front(), outcomes[k]) << k;
+  }
+  EXPECT_GE(hosts_used.size(), 2u);  // the root routes the starts to different hosts
+
+  // Held for 5 decisions: the deciding host changes only at decisions 1, 6, 11, … of the episode, where the paper's
+  // tree changes it between them too.
+  auto five_json = paper;
+  five_json["meta_hold"] = 5;
+  const Table t = policy_trajectory(*task, PolicyTree::load(five_json), hanging);
+  int changes = 0;
+  for (std::size_t i = 1; i < t.rows.size(); ++i)
+    if (t.rows[i][host] != t.rows[i - 1][host]) {
+      ++changes;
+      EXPECT_EQ(i % 5, 0u) << "decision " << i + 1;
+    }
+  EXPECT_GT(changes, 0);
+  bool between = false;
+  for (std::size_t i = 1; i < every.rows.size(); ++i)
+    between = between || (every.rows[i][host] != every.rows[i - 1][host] && i % 5 != 0);
+  EXPECT_TRUE(between);
+
+  held_json["meta_hold"] = -1;
+  EXPECT_THROW(PolicyTree::load(held_json), UsageError);
+}
+
 TEST(Sbb, SettingsThatCannotWorkAreRefused) {
   EXPECT_THROW(make_sbb({{"levels", {"2", "t"}}, {"host_population", {"2", "t"}}, {"host_gap", {"1", "t"}}}),
                UsageError);

@@ -14,13 +14,74 @@
 namespace neuroevo::sbb {
 
 PolicyTree::PolicyTree(std::shared_ptr<const FrozenLevels> below, Node root, int observation_size, int num_actions,
-                       std::shared_ptr<WinLog> wins)
+                       std::shared_ptr<WinLog> wins, int meta_hold)
     : below_(std::move(below)),
       root_(std::move(root)),
       observation_size_(observation_size),
       num_actions_(num_actions),
-      wins_(std::move(wins)) {
+      wins_(std::move(wins)),
+      hold_(meta_hold) {
   if (wins_ && wins_->size() != root_.members.size()) throw std::logic_error("PolicyTree: a win log of another size");
+  if (hold_ < 0) throw UsageError(fmt::format("policy tree: meta_hold {} is below 0", hold_));
+}
+
+// Each lane's route through the meta levels, chosen at its episode's first decision and again every `hold`
+// decisions (never again with 0); the level-0 host it reached takes the lane's decisions in between. The routes are
+// chosen by PolicyTree::route, the scalar path `decide` and `trace` take, so a trace names the host that decided.
+class PolicyTree::HeldRoutes final : public Controller {
+ public:
+  HeldRoutes(const PolicyTree& tree, int lanes)
+      : tree_(tree),
+        leaf_(static_cast<std::size_t>(lanes), nullptr),
+        meta_(static_cast<std::size_t>(lanes)),
+        since_(static_cast<std::size_t>(lanes), 0) {}
+
+  void act(const Observations& obs, std::span<const std::uint8_t> active, ActionBatch& actions) override {
+    std::vector<double> row(static_cast<std::size_t>(obs.cols()));
+    const bool record = tree_.wins_ && tree_.wins_->recording.load(std::memory_order_relaxed);
+    // The lanes of each level-0 host, hosts in the order their first lane comes.
+    std::vector<std::pair<const Node*, std::vector<int>>> groups;
+    for (std::size_t i = 0; i < active.size(); ++i) {
+      if (active[i] == 0) continue;
+      if (leaf_[i] == nullptr || (tree_.hold_ > 0 && since_[i] == tree_.hold_)) {
+        for (std::size_t j = 0; j < row.size(); ++j)
+          row[j] = obs(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+        meta_[i].clear();
+        std::size_t winner = 0;
+        leaf_[i] = &tree_.route(row, nullptr, &meta_[i], &winner);
+        if (record) tree_.wins_->mark(winner);
+        since_[i] = 0;
+      }
+      ++since_[i];
+      auto g = std::find_if(groups.begin(), groups.end(), [&](const auto& e) { return e.first == leaf_[i]; });
+      if (g == groups.end()) g = groups.insert(groups.end(), {leaf_[i], {}});
+      g->second.push_back(static_cast<int>(i));
+    }
+    thread_local lgp::Scratch scratch;
+    for (const auto& [leaf, lanes] : groups) tree_.decide_lanes(*leaf, 0, obs, lanes, actions.index, scratch);
+  }
+
+  void flush(std::span<const std::uint8_t> lanes) override {
+    for (std::size_t i = 0; i < lanes.size(); ++i)
+      if (lanes[i] != 0) leaf_[i] = nullptr;
+  }
+
+  bool trace(int lane, std::span<double> out) const override {
+    const auto& meta = meta_[static_cast<std::size_t>(lane)];
+    for (std::size_t l = 0; l < meta.size() && l < out.size(); ++l) out[l] = meta[l];
+    return true;
+  }
+
+ private:
+  const PolicyTree& tree_;
+  std::vector<const Node*> leaf_;       // the level-0 host of each lane's route (null: choose one)
+  std::vector<std::vector<int>> meta_;  // the route's meta actions, root first
+  std::vector<int> since_;              // decisions taken on the route
+};
+
+std::unique_ptr<Controller> PolicyTree::controller(int lanes) const {
+  if (hold_ == 1 || level() == 0) return StatelessPolicy::controller(lanes);
+  return std::make_unique<HeldRoutes>(*this, lanes);
 }
 
 void PolicyTree::act(const Observations& obs, std::span<const std::uint8_t> active, std::span<int> actions) const {
@@ -78,25 +139,43 @@ void PolicyTree::decide_lanes(const Node& node, int level, const Observations& o
   }
 }
 
-int PolicyTree::decide(std::span<const double> observation, std::vector<std::uint64_t>* path,
-                       std::vector<int>* meta) const {
-  const Node* node = &root_;
-  for (int l = level();; --l) {
-    if (path != nullptr) path->push_back(node->id);
-    std::size_t winner = 0;
-    double best = 0.0;
-    for (std::size_t m = 0; m < node->members.size(); ++m) {
-      const double r0 = lgp::execute(node->members[m].program, observation);
-      if (m == 0 || r0 > best) {
-        best = r0;
-        winner = m;
-      }
+namespace {
+
+// The winning member of a host on one observation (ties go to the first).
+std::size_t winner_of(const Node& node, std::span<const double> observation) {
+  std::size_t winner = 0;
+  double best = 0.0;
+  for (std::size_t m = 0; m < node.members.size(); ++m) {
+    const double r0 = lgp::execute(node.members[m].program, observation);
+    if (m == 0 || r0 > best) {
+      best = r0;
+      winner = m;
     }
+  }
+  return winner;
+}
+
+}  // namespace
+
+const Node& PolicyTree::route(std::span<const double> observation, std::vector<std::uint64_t>* path,
+                              std::vector<int>* meta, std::size_t* root_winner) const {
+  const Node* node = &root_;
+  for (int l = level(); l > 0; --l) {
+    if (path != nullptr) path->push_back(node->id);
+    const std::size_t winner = winner_of(*node, observation);
+    if (root_winner != nullptr && l == level()) *root_winner = winner;
     const int action = node->members[winner].action;
-    if (l == 0) return action;
     if (meta != nullptr) meta->push_back(action);
     node = &(*below_)[static_cast<std::size_t>(l - 1)][static_cast<std::size_t>(action)];
   }
+  return *node;
+}
+
+int PolicyTree::decide(std::span<const double> observation, std::vector<std::uint64_t>* path,
+                       std::vector<int>* meta) const {
+  const Node& leaf = route(observation, path, meta, nullptr);
+  if (path != nullptr) path->push_back(leaf.id);
+  return leaf.members[winner_of(leaf, observation)].action;
 }
 
 std::vector<std::string> PolicyTree::trace_names() const {
@@ -159,12 +238,14 @@ FrozenLevels levels_from_json(const nlohmann::json& j, int registers, int num_ac
 }
 
 nlohmann::json PolicyTree::to_json() const {
-  return {{"kind", kind()},
-          {"observation_size", observation_size_},
-          {"num_actions", num_actions_},
-          {"registers", root_.members.front().program.registers()},
-          {"levels", levels_to_json(*below_)},
-          {"root", node_to_json(root_)}};
+  nlohmann::json j{{"kind", kind()},
+                   {"observation_size", observation_size_},
+                   {"num_actions", num_actions_},
+                   {"registers", root_.members.front().program.registers()},
+                   {"levels", levels_to_json(*below_)},
+                   {"root", node_to_json(root_)}};
+  if (hold_ != 1) j["meta_hold"] = hold_;
+  return j;
 }
 
 PolicyTree PolicyTree::load(const nlohmann::json& j) {
@@ -176,7 +257,8 @@ PolicyTree PolicyTree::load(const nlohmann::json& j) {
   auto below = std::make_shared<FrozenLevels>(levels_from_json(j.at("levels"), registers, actions));
   const int root_actions = below->empty() ? actions : static_cast<int>(below->back().size());
   Node root = node_from_json(j.at("root"), registers, root_actions);
-  return PolicyTree(std::move(below), std::move(root), obs, actions);
+  const int hold = j.contains("meta_hold") ? json_int<int>(j.at("meta_hold")) : 1;
+  return PolicyTree(std::move(below), std::move(root), obs, actions, nullptr, hold);
 }
 
 std::string PolicyTree::to_dot() const {

@@ -3,6 +3,11 @@
 // 0 an action is atomic (a task action); at level l > 0 it is the index of a host of the frozen level l − 1 (a meta
 // action). Evaluation is top-down at every decision: the node's highest bid wins; a meta action hands the same
 // decision to the referenced lower host, until an atomic action is reached.
+//
+// `meta_hold` (not the paper's; docs/decisions.md "Beyond the paper"): a route through the meta levels, once chosen,
+// holds for that many decisions of an episode, so the level-0 host it reached takes them all. 1 (the default) chooses
+// the route at every decision, as the paper does; 0 holds it for the whole episode, which makes the levels above 0 a
+// router that hands each start to one level-0 host. The route is per episode: a new trial chooses it afresh.
 #include <atomic>
 #include <memory>
 #include <string>
@@ -52,12 +57,15 @@ class WinLog {
 class PolicyTree final : public StatelessPolicy {
  public:
   PolicyTree(std::shared_ptr<const FrozenLevels> below, Node root, int observation_size, int num_actions,
-             std::shared_ptr<WinLog> wins = nullptr);
+             std::shared_ptr<WinLog> wins = nullptr, int meta_hold = 1);
 
   std::string kind() const override { return "sbb_policy_tree"; }
   int observation_size() const override { return observation_size_; }
   int action_count() const override { return num_actions_; }
   void act(const Observations& obs, std::span<const std::uint8_t> active, std::span<int> actions) const override;
+  // The stateless controller, or with meta_hold ≠ 1 above level 0 one that keeps each episode's route.
+  std::unique_ptr<Controller> controller(int lanes) const override;
+  // "meta_hold" is written only when it is not 1, so a paper champion's file is as it always was.
   nlohmann::json to_json() const override;
   // Throws UsageError (or a JSON error) on malformed input.
   static PolicyTree load(const nlohmann::json& j);
@@ -66,6 +74,7 @@ class PolicyTree final : public StatelessPolicy {
   std::string to_dot() const;
 
   int level() const { return static_cast<int>(below_->size()); }
+  int meta_hold() const { return hold_; }
   const Node& root() const { return root_; }
   const FrozenLevels& below() const { return *below_; }
   // The atomic action of one observation, and the hosts visited on the way (root first), for tests and tracing;
@@ -78,6 +87,11 @@ class PolicyTree final : public StatelessPolicy {
   void trace(std::span<const double> observation, std::span<double> out) const override;
 
  private:
+  class HeldRoutes;
+  // The level-0 host an observation is routed to, the meta action chosen at each level above 0 (root first, as in
+  // `decide`) and the hosts visited before it; `root_winner`: the root's winning member.
+  const Node& route(std::span<const double> observation, std::vector<std::uint64_t>* path, std::vector<int>* meta,
+                    std::size_t* root_winner) const;
   void decide_lanes(const Node& node, int level, const Observations& obs, std::span<const int> lanes,
                     std::span<int> actions, lgp::Scratch& scratch) const;
   std::shared_ptr<const FrozenLevels> below_;
@@ -85,6 +99,7 @@ class PolicyTree final : public StatelessPolicy {
   int observation_size_;
   int num_actions_;
   std::shared_ptr<WinLog> wins_;
+  int hold_ = 1;
 };
 
 }  // namespace neuroevo::sbb

@@ -74,6 +74,10 @@ SettingsSchema<Settings> settings(int default_levels) {
                                                                {"solved", S::HostFitness::Solved}},
            "What selection ranks hosts by: shared (Eq. 1, the paper), or solved (competitive sharing of the points "
            "each host solves, Rosin & Belew; ties by Eq. 1).");
+  s.integer("meta_hold", &S::meta_hold, 1, 0, 1000000,
+            "Decisions a policy tree's route through its meta levels holds once chosen (levels > 1): 1 chooses it at "
+            "every decision (the paper), 0 once per episode, at its first decision, so the levels above 0 hand each "
+            "start to one level-0 host.");
   s.finish([](S& x) {
     if (x.host_gap >= x.host_size)
       throw UsageError(
@@ -162,7 +166,8 @@ Sbb::Host Sbb::make_host(std::uint64_t id, std::vector<std::uint64_t> members) {
   for (auto m : members) node.members.push_back(symbionts_.at(m));
   Host h{node.id, std::move(members), nullptr, nullptr};
   if (s_.prune) h.wins = std::make_shared<WinLog>(h.members.size());
-  h.policy = std::make_shared<PolicyTree>(frozen_, std::move(node), observation_size_, num_actions_, h.wins);
+  h.policy =
+      std::make_shared<PolicyTree>(frozen_, std::move(node), observation_size_, num_actions_, h.wins, s_.meta_hold);
   return h;
 }
 
@@ -471,12 +476,12 @@ void Sbb::load_state(const nlohmann::json& state, RunContext& ctx) {
 }
 
 bool Sbb::continue_from(const Params& previous) {
-  // Keys that act only when a level begins may differ when the run goes on with more levels; the champion rule only
-  // names the champion.
+  // Keys that act only when a level begins may differ when the run goes on with more levels (meta_hold acts on the
+  // trees of the levels to come); the champion rule only names the champion.
   const bool more_levels = params_.get_int("levels") > previous.get_int("levels");
   for (const auto& [key, value] : params_.values()) {
     if (key == "levels" || key == "stop_when_solved" || key == "champion" || key == "validation_points") continue;
-    if (more_levels && (key == "points_per_level" || key == "freeze_champion")) continue;
+    if (more_levels && (key == "points_per_level" || key == "freeze_champion" || key == "meta_hold")) continue;
     if (previous.values().at(key) != value) return false;
   }
   if (params_.get_int("levels") < previous.get_int("levels")) return false;

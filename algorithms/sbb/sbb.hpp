@@ -41,6 +41,7 @@ struct Settings {
   // named, and what selection ranks hosts by.
   ChampionChoice champion;
   enum class HostFitness { Shared, Solved } host_fitness;
+  int meta_hold;  // a policy tree's route through its meta levels holds this many decisions (0: the episode)
 };
 
 // SBB's parameters bound to Settings (Table 2); `default_levels` is 1 for sbb, 2 for hsbb.

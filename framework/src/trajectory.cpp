@@ -40,10 +40,12 @@ Table policy_trajectory(const Task& task, const Policy& policy, const Point& sta
       const Observations& obs = batch.observations();
       observation.resize(static_cast<std::size_t>(obs.cols()));
       for (Eigen::Index j = 0; j < obs.cols(); ++j) observation[static_cast<std::size_t>(j)] = obs(0, j);
-      policy.trace(observation, values);
-      traced.push_back(values);
     }
     decide(*controller, batch, action);
+    if (!names.empty()) {
+      if (!controller->trace(0, values)) policy.trace(observation, values);
+      traced.push_back(values);
+    }
     return true;
   });
   table.columns.insert(table.columns.end(), names.begin(), names.end());

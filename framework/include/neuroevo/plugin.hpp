@@ -22,7 +22,7 @@
 //    Task::pictures.
 // 7: Task::goal_is_success_point.
 // 8: Policy::trace_names/trace (what decides a decision, for trajectories).
-#define NEUROEVO_PLUGIN_ABI_VERSION 8u
+#define NEUROEVO_PLUGIN_ABI_VERSION 9u
 
 #define NEUROEVO_PLUGIN(fn)                                                                                 \
   extern "C" __attribute__((visibility("default"))) std::uint32_t neuroevo_plugin_abi_version() {           \

@@ -23,6 +23,10 @@ class Controller {
   // Forgets the state carried for every lane i with lanes[i] != 0 (its task began a new trial there,
   // EpisodeBatch::new_trial). Controllers without state ignore it.
   virtual void flush(std::span<const std::uint8_t> /*lanes*/) {}
+  // What decided lane `lane`'s last decision, as Policy::trace's values: a controller whose choice depends on more
+  // than the observation (a policy tree holding its route) writes them and returns true; false (the default) means
+  // the policy's trace of the observation says it.
+  virtual bool trace(int /*lane*/, std::span<double> /*out*/) const { return false; }
 };
 
 // One decision of a driver loop: flushes the lanes the batch starts a new trial on, then asks for the actions.
