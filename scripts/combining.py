@@ -1,23 +1,26 @@
 #!/usr/bin/python3
 """What a policy tree's hosts do alone and together: does the tree combine them?
 
-    /usr/bin/python3 scripts/combining.py CHAMPION CONFIG --out FOLDER [--neuroevo build/bin/neuroevo]
+    /usr/bin/python3 scripts/combining.py RUN... --out FOLDER [--neuroevo build/bin/neuroevo]
 
-CHAMPION is a policy tree's champion.json (or champion.json.gz) and CONFIG the run's config.yaml (its task section
-names the task and every task parameter). The script asks `neuroevo evaluate` for the tree's outcome on every test
-start and the host of the level below the root that took most of each episode's decisions (`level<l>_host`), then
-plays every host the tree used that way alone (the host as the root of a tree of the levels below it; its indices
-are those of champion.dot, h<l>_<index>). It writes to FOLDER:
-  combining.json   per host the root can hand decisions to: the counted test starts where it took most decisions, how many of those the tree solves, how
-                   many counted starts it solves alone (and in its own region); the tree's count, the union of the
-                   hosts' counts alone, and the starts the tree solves that no host it uses solves alone;
-  regions.png      the counted test starts by θ1: the tree's deciding host and outcome, and each host alone;
-  trajectory.png   the tree's episode from the start, among those no host solves alone, where the deciding host
+Each RUN is a run folder of a policy-tree algorithm (hsbb) holding champion.json (or champion.json.gz) and the run's
+config.yaml (its task section names the task and every task parameter). The script asks `neuroevo evaluate` for the
+champion's outcome on every test start and the host of the level below the root that took most of each episode's
+decisions (`level<l>_host`), then plays alone every host the root can hand a decision to (its symbionts' actions;
+the host as the root of a tree of the levels below it; indices as in champion.dot, h<l>_<index>). For one RUN it
+writes to FOLDER, for several to FOLDER/<arm>-<run>/ each, plus FOLDER/champions.csv (one row per run):
+  combining.json   the counted test starts the champion solves (`tree_solved`), in how many of its episodes more than
+                   one host decides, the best host's count alone, the union of the hosts' counts alone, the starts the
+                   champion solves that no host solves alone; per host the counted starts where it took most
+                   decisions, how many of those the champion solves, and how many counted starts it solves alone;
+  regions.png      the counted test starts by θ1: the champion's deciding host and outcome, and each host alone;
+  trajectory.png   the champion's episode from the start, among those no host solves alone, where the deciding host
                    changes most often (the Acrobot's trajectory picture, deciding host marked at every decision);
-  policy_tree.png  champion.dot drawn by Graphviz's dot, when CHAMPION has one beside it and dot is installed.
+  policy_tree.png  champion.dot drawn by Graphviz's dot, when the run has one and dot is installed.
 """
 import argparse
 import collections
+import csv
 import gzip
 import json
 import pathlib
@@ -60,16 +63,17 @@ def evaluate(neuroevo, policy, task_args, trajectory=None):
     return out.stdout if trajectory is not None else json.loads(out.stdout)
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("champion")
-    ap.add_argument("config")
-    ap.add_argument("--out", required=True)
-    ap.add_argument("--neuroevo", default=str(ROOT / "build" / "bin" / "neuroevo"))
-    a = ap.parse_args()
-    out = pathlib.Path(a.out)
+def champion_file(run):
+    for name in ("champion.json", "champion.json.gz"):
+        if (run / name).exists():
+            return run / name
+    sys.exit(f"combining.py: {run} holds no champion.json")
+
+
+def combine(run, out, neuroevo):
+    """Writes FOLDER's files for one run folder and returns its combining.json."""
     out.mkdir(parents=True, exist_ok=True)
-    champion_path = pathlib.Path(a.champion)
+    champion_path = champion_file(run)
     opener = gzip.open if champion_path.suffix == ".gz" else open
     with opener(champion_path, "rt") as f:
         tree = json.load(f)
@@ -77,12 +81,12 @@ def main():
         sys.exit(f"combining.py: {champion_path} is not a policy tree with a level below its root")
     level = len(tree["levels"]) - 1  # the level just below the root
     column = f"level{level}_host"
-    task_args = task_arguments(a.config)
+    task_args = task_arguments(run / "config.yaml")
     work = pathlib.Path(tempfile.mkdtemp(prefix="combining-"))
     try:
         whole = work / "tree.json"
         whole.write_text(json.dumps(tree))
-        points = evaluate(a.neuroevo, whole, task_args)["test_points"]
+        points = evaluate(neuroevo, whole, task_args)["test_points"]
         counted = [k for k, p in enumerate(points) if p.get("counts", True)]
         counted_set = set(counted)
         solved = {k for k in counted if points[k]["solved"]}
@@ -96,7 +100,7 @@ def main():
             part = dict(tree, levels=tree["levels"][:level], root=tree["levels"][level][host])
             file = work / f"host{host}.json"
             file.write_text(json.dumps(part))
-            alone[host] = {k for k, p in enumerate(evaluate(a.neuroevo, file, task_args)["test_points"])
+            alone[host] = {k for k, p in enumerate(evaluate(neuroevo, file, task_args)["test_points"])
                            if k in counted_set and p["solved"]}
         union = set().union(*alone.values())
         combined = sorted(solved - union)
@@ -117,7 +121,7 @@ def main():
         best = None
         for k in combined:
             start = ",".join(repr(v) for v in points[k]["start"])
-            rows_csv = evaluate(a.neuroevo, whole, task_args, trajectory=start)
+            rows_csv = evaluate(neuroevo, whole, task_args, trajectory=start)
             rows_file = work / "trajectory.csv"
             rows_file.write_text(rows_csv)
             rows = read_numbers(rows_file)
@@ -130,12 +134,37 @@ def main():
             draw_trajectory(rows, out / "trajectory.png", f"policy tree from θ1 = {float(start.split(',')[0]):.3f}")
         (out / "combining.json").write_text(json.dumps(report, indent=2) + "\n")
         draw_regions(points, counted, solved, decides, alone, column, out / "regions.png")
-        dot = champion_path.with_name("champion.dot")
+        dot = run / "champion.dot"
         if dot.exists() and shutil.which("dot"):
             subprocess.run(["dot", "-Tpng", str(dot), "-o", str(out / "policy_tree.png")], check=True)
     finally:
         shutil.rmtree(work)
-    print(json.dumps(report, indent=2))
+    return report
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("runs", nargs="+", metavar="RUN")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--neuroevo", default=str(ROOT / "build" / "bin" / "neuroevo"))
+    a = ap.parse_args()
+    out = pathlib.Path(a.out)
+    runs = [pathlib.Path(r) for r in a.runs]
+    if len(runs) == 1:
+        print(json.dumps(combine(runs[0], out, a.neuroevo), indent=2))
+        return
+    fields = ["arm", "run", "tree_solved", "tree_episodes_with_several_hosts", "best_host_alone_solved",
+              "hosts_alone_union_solved", "solved_by_no_host_alone", "hosts"]
+    rows = []
+    for run in runs:
+        report = combine(run, out / f"{run.parent.name}-{run.name}", a.neuroevo)
+        rows.append([run.parent.name, run.name] + [report[f] for f in fields[2:-1]] + [len(report["hosts"])])
+    out.mkdir(parents=True, exist_ok=True)
+    with open(out / "champions.csv", "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(fields)
+        w.writerows(rows)
+    print(f"{len(rows)} champions: {out / 'champions.csv'}")
 
 
 def draw_regions(points, counted, solved, decides, alone, column, file):

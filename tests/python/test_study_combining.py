@@ -2,8 +2,10 @@
 gives for the tree and for each host played alone, and every counted start is decided by one of the root's hosts.
 Needs the executable (NEUROEVO_EXECUTABLE, set by CTest), not the compiled module."""
 
+import csv
 import json
 import os
+import shutil
 import subprocess
 import tempfile
 import unittest
@@ -25,9 +27,11 @@ class Combining(unittest.TestCase):
         exe = os.environ["NEUROEVO_EXECUTABLE"]
         with tempfile.TemporaryDirectory() as tmp:
             tmp = Path(tmp)
-            config = tmp / "config.yaml"
-            config.write_text("task:\n  name: acrobot_swingup\n  lc: 0.5\n  velocity_rule: any\n")
-            done = subprocess.run(["/usr/bin/python3", str(ROOT / "scripts" / "combining.py"), str(TREE), str(config),
+            run = tmp / "quick" / "run-000"  # a run folder: its champion and its config's task section
+            run.mkdir(parents=True)
+            (run / "champion.json").write_text(TREE.read_text())
+            (run / "config.yaml").write_text("task:\n  name: acrobot_swingup\n  lc: 0.5\n  velocity_rule: any\n")
+            done = subprocess.run(["/usr/bin/python3", str(ROOT / "scripts" / "combining.py"), str(run),
                                    "--out", str(tmp / "out"), "--neuroevo", exe], capture_output=True, text=True)
             self.assertEqual(done.returncode, 0, done.stderr)
             report = json.loads((tmp / "out" / "combining.json").read_text())
@@ -48,6 +52,17 @@ class Combining(unittest.TestCase):
             self.assertTrue((tmp / "out" / "regions.png").stat().st_size > 0)
             if report["solved_by_no_host_alone"] > 0:
                 self.assertTrue((tmp / "out" / "trajectory.png").stat().st_size > 0)
+            # Two runs: a folder each and one row each in champions.csv.
+            other = tmp / "quick" / "run-001"
+            shutil.copytree(run, other)
+            done = subprocess.run(["/usr/bin/python3", str(ROOT / "scripts" / "combining.py"), str(run), str(other),
+                                   "--out", str(tmp / "both"), "--neuroevo", exe], capture_output=True, text=True)
+            self.assertEqual(done.returncode, 0, done.stderr)
+            with open(tmp / "both" / "champions.csv") as f:
+                rows = list(csv.DictReader(f))
+            self.assertEqual([(r["arm"], r["run"]) for r in rows], [("quick", "run-000"), ("quick", "run-001")])
+            self.assertEqual({int(r["tree_solved"]) for r in rows}, {report["tree_solved"]})
+            self.assertTrue((tmp / "both" / "quick-run-001" / "combining.json").exists())
 
 
 if __name__ == "__main__":
