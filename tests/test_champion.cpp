@@ -8,6 +8,7 @@
 #include "neuroevo/champion.hpp"
 #include "neuroevo/errors.hpp"
 #include "neuroevo/evaluator.hpp"
+#include "neuroevo/host/config.hpp"
 #include "sbb/sbb.hpp"
 #include "support/cli.hpp"
 #include "support/registry.hpp"
@@ -293,6 +294,12 @@ TEST(ChampionRule, BeyondThePaperOptionsDefaultToThePapers) {
   EXPECT_EQ(s.champion.rule, ChampionRule::Mean);
   EXPECT_EQ(s.champion.validation_points, 100);
   EXPECT_EQ(s.host_fitness, sbb::Settings::HostFitness::Shared);
+  EXPECT_EQ(s.meta_hold, 1);
+  EXPECT_EQ(sbb::settings(2).defaults().meta_hold, 1);
+  const auto e = experiment_settings().defaults();
+  EXPECT_EQ(e.islands.count, 1);
+  EXPECT_EQ(e.islands.champion, IslandChampion::Fitness);
+  EXPECT_EQ(e.islands.validation_points, 100);
   EXPECT_EQ(neat::settings().defaults().champion.rule, ChampionRule::Mean);
 }
 
