@@ -21,7 +21,7 @@ arms:
   - {name: sbb0_all, label: SBB 0 all five, config: ../paper/acrobot_generalization_sbb.yaml}
   - {name: sbb1_all, label: SBB 1 all five, config: ../paper/acrobot_generalization_hsbb.yaml, from: sbb0_all}
   - name: sbb1_all_held
-    label: SBB 1 all five, route held per episode
+    label: SBB 1 all five, held
     config: ../paper/acrobot_generalization_hsbb.yaml
     from: sbb0_all
     set: {algorithm.meta_hold: 0}
