@@ -1,8 +1,6 @@
 #include "neuroevo/host/islands.hpp"
 
-#include <algorithm>
 #include <stdexcept>
-#include <tuple>
 
 #include <fmt/format.h>
 
@@ -86,7 +84,7 @@ void Islands::name_champion(RunContext& ctx) {
     return;
   }
   if (s_.champion == IslandChampion::Fitness) {
-    chosen_ = static_cast<std::size_t>(std::max_element(fitness.begin(), fitness.end()) - fitness.begin());
+    chosen_ = choose_champion(ChampionRule::Mean, OutcomeTable{}, {}, ctx.task, fitness);
     return;
   }
   std::vector<Candidate> candidates(n);
@@ -97,16 +95,10 @@ void Islands::name_champion(RunContext& ctx) {
     chosen_ = choose_on_validation(ctx.evaluator.evaluate(candidates, points), points, *ctx.task.starts(), fitness);
     return;
   }
+  // The champion rule's success_point comparison, on the success point alone.
   const std::vector<IdentifiedPoint> point{{kSuccessPointId, *ctx.task.success_point()}};
-  const OutcomeTable table = ctx.evaluator.evaluate(candidates, point);
-  std::size_t best = 0;
-  const auto key = [&](std::size_t i) {
-    const Outcome& o = table.at(i, 0);
-    return std::make_tuple(o.solved, o.solved ? -o.steps : 0, o.fitness, fitness[i]);
-  };
-  for (std::size_t i = 1; i < n; ++i)
-    if (key(i) > key(best)) best = i;
-  chosen_ = best;
+  chosen_ =
+      choose_champion(ChampionRule::SuccessPoint, ctx.evaluator.evaluate(candidates, point), point, ctx.task, fitness);
 }
 
 std::vector<std::shared_ptr<const Policy>> Islands::population() const {
