@@ -82,7 +82,8 @@ class PolicyTree final : public StatelessPolicy {
   int decide(std::span<const double> observation, std::vector<std::uint64_t>* path = nullptr,
              std::vector<int>* meta = nullptr) const;
   // For a tree of levels 0 … L: "level{L−1}_host" … "level0_host", the index of the host that decides at that level
-  // (champion.dot's node h{l}_{index}). A one-level tree has none.
+  // (champion.dot's node h{l}_{index}). A one-level tree has none. `trace` names the route the tree chooses on that
+  // observation afresh; with meta_hold ≠ 1 the route an episode holds is its controller's (HeldRoutes::trace).
   std::vector<std::string> trace_names() const override;
   void trace(std::span<const double> observation, std::span<double> out) const override;
 
