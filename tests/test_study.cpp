@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <csignal>
-#include <sstream>
 
 #include <fmt/format.h>
 
@@ -68,18 +67,28 @@ analysis:
     sbb: {generalization: 5.0}
 )";
 
+// A CSV file as written by the study: cells quoted (quotes doubled) where they hold a comma, a quote or a line break.
 std::vector<std::vector<std::string>> read_csv(const std::filesystem::path& file) {
-  std::istringstream in(slurp(file));
-  std::vector<std::vector<std::string>> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream ls(line);
-    std::string cell;
-    while (std::getline(ls, cell, ',')) cells.push_back(cell);
-    if (!line.empty() && line.back() == ',') cells.emplace_back();
-    rows.push_back(cells);
+  const std::string text = slurp(file);
+  std::vector<std::vector<std::string>> rows(1);
+  std::string cell;
+  bool in_quotes = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_quotes && c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
+      cell += '"';
+      ++i;
+    } else if (c == '"') {
+      in_quotes = !in_quotes;
+    } else if (!in_quotes && (c == ',' || c == '\n')) {
+      rows.back().push_back(std::move(cell));
+      cell.clear();
+      if (c == '\n') rows.emplace_back();
+    } else {
+      cell += c;
+    }
   }
+  if (rows.back().empty()) rows.pop_back();
   return rows;
 }
 
@@ -299,6 +308,85 @@ arms:
     EXPECT_EQ(slurp(from / "two" / run / "champion.json"), slurp(plain / "two" / run / "champion.json"));
     EXPECT_EQ(read_json_file(from / "two" / run / "summary.json").at("generations"), 40);
   }
+}
+
+TEST(Study, RunsWhoseFoldersAreGoneCountByTheirRowsOfRunsCsv) {
+  // runs.csv is the study's record: with run folders gone (a study carried to another machine with only its
+  // runs.csv), their rows count as finished runs and stay as they were; a run still to make that starts `from` a
+  // run known only by its row has that source run again, to the same result; a row of another experiment, or a
+  // runs.csv that is not one, does not count.
+  Study s;
+  const auto file = s.dir.write("from.yaml", R"(name: from
+runs: 2
+first_seed: 4
+arms:
+  - {name: one, config: sbb.yaml}
+  - {name: two, config: sbb.yaml, set: {algorithm.levels: 2}, from: one}
+)");
+  const auto out = s.dir / "out";
+  auto r = run_cli({"study", file.string(), "--out", out.string(), "--jobs", "2"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto full = read_csv(out / "runs.csv");
+  ASSERT_EQ(full.size(), 5U);
+  const std::string runs_csv = slurp(out / "runs.csv");
+  const std::string identity = column(full, 1, "identity");
+  EXPECT_EQ(nlohmann::json::parse(identity).at("algorithm_params").at("levels"), 1);
+  const auto lines = [](const std::string& text) {  // no cell of this study holds a line break
+    std::vector<std::string> found;
+    std::size_t at = 0;
+    for (std::size_t end; (end = text.find('\n', at)) != std::string::npos; at = end + 1)
+      found.push_back(text.substr(at, end + 1 - at));
+    return found;
+  };
+
+  // Every folder gone: the study has nothing to do, and runs.csv is written back byte for byte.
+  for (const char* arm : {"one", "two"}) std::filesystem::remove_all(out / arm);
+  r = run_cli({"study", file.string(), "--out", out.string(), "--jobs", "2"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("(4 already done)"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(out / "runs.csv"), runs_csv);
+  EXPECT_FALSE(std::filesystem::exists(out / "one"));
+
+  // Run 1 of arm two lost its row too: it is run again, and so is its source, known only by its row.
+  std::string kept;
+  for (const auto& line : lines(runs_csv))
+    if (!line.starts_with("two,1,")) kept += line;
+  ASSERT_EQ(kept.size() + lines(runs_csv)[4].size(), runs_csv.size());
+  s.dir.write("out/runs.csv", kept);
+  r = run_cli({"study", file.string(), "--out", out.string(), "--jobs", "2"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("(2 already done)"), std::string::npos) << r.err;
+  EXPECT_TRUE(std::filesystem::exists(out / "one" / "run-001" / "checkpoint.json"));
+  EXPECT_TRUE(std::filesystem::exists(out / "two" / "run-001" / "summary.json"));
+  EXPECT_FALSE(std::filesystem::exists(out / "one" / "run-000"));
+  EXPECT_EQ(runs_without_wall(out), [&] {
+    auto all = full;
+    const auto wall = std::find(all[0].begin(), all[0].end(), "wall_seconds") - all[0].begin();
+    for (auto& row : all) row.erase(row.begin() + wall);
+    return all;
+  }());
+
+  // A row of another experiment (the study's first arm now with other generations) is not its run.
+  for (const char* arm : {"one", "two"}) std::filesystem::remove_all(out / arm);
+  const auto other = s.dir.write("other.yaml", R"(name: from
+runs: 2
+first_seed: 4
+arms:
+  - {name: one, config: sbb.yaml, set: {algorithm.generations: 21}}
+  - {name: two, config: sbb.yaml, set: {algorithm.levels: 2}}
+)");
+  auto plan = neuroevo::plan_study(neuroevo::load_study(other), out, std::nullopt, neuroevo::test::registry());
+  ASSERT_EQ(plan.runs.size(), 4U);
+  for (const auto& run : plan.runs)
+    EXPECT_EQ(run.state == neuroevo::StudyRun::State::Done, run.arm == 1) << run.arm << " " << run.index;
+
+  // A runs.csv that is not one: a usage error naming the file and line, and nothing written.
+  s.dir.write("out/runs.csv", lines(runs_csv)[0] + "one,0,4,\"open\nline\n");
+  r = run_cli({"study", file.string(), "--out", out.string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find((out / "runs.csv").string() + ":2: a quoted cell that does not end"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out / "one"));
 }
 
 TEST(Study, BadStudyFilesAreUsageErrorsThatWriteNothing) {

@@ -171,6 +171,68 @@ std::string csv_cell(const nlohmann::json& v) {
   return csv_cell(nlohmann::json(v.dump()));  // arrays and objects as their JSON text
 }
 
+// The rows of a runs.csv (as write_runs_csv writes it: a header, then cells quoted where they hold a comma, a quote or
+// a line break), each as column → cell. Throws UsageError naming the file and line of a malformed row.
+std::vector<std::map<std::string, std::string>> read_runs_csv(const std::filesystem::path& file) {
+  const std::string text = read_file(file);
+  std::vector<std::vector<std::string>> lines;
+  std::vector<int> first_line{1};  // the line each row starts on
+  std::vector<std::string> cells;
+  std::string cell;
+  bool quoted = false, in_quotes = false;
+  int line = 1, quote_line = 1;
+  const auto fail = [&](int at, const std::string& what) {
+    throw UsageError(
+        fmt::format("{}:{}: {} (runs.csv is the study's record of its finished runs)", file.string(), at, what));
+  };
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_quotes) {
+      if (c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
+        cell += '"';
+        ++i;
+      } else if (c == '"') {
+        in_quotes = false;
+      } else {
+        if (c == '\n') ++line;
+        cell += c;
+      }
+    } else if (c == '"') {
+      if (!cell.empty() || quoted) fail(line, "a quote inside an unquoted cell");
+      quoted = in_quotes = true;
+      quote_line = line;
+    } else if (c == ',' || c == '\n') {
+      cells.push_back(std::move(cell));
+      cell.clear();
+      quoted = false;
+      if (c == '\n') {
+        lines.push_back(std::move(cells));
+        cells.clear();
+        first_line.push_back(++line);
+      }
+    } else {
+      if (quoted) fail(line, "text after a quoted cell");
+      cell += c;
+    }
+  }
+  if (in_quotes) fail(quote_line, "a quoted cell that does not end");
+  if (!cell.empty() || !cells.empty() || quoted) {
+    cells.push_back(std::move(cell));
+    lines.push_back(std::move(cells));
+  }
+  std::vector<std::map<std::string, std::string>> rows;
+  if (lines.empty()) return rows;
+  const auto& header = lines.front();
+  for (std::size_t r = 1; r < lines.size(); ++r) {
+    if (lines[r].size() != header.size())
+      fail(first_line[r], fmt::format("{} cells under a header of {}", lines[r].size(), header.size()));
+    std::map<std::string, std::string> row;
+    for (std::size_t c = 0; c < header.size(); ++c) row[header[c]] = lines[r][c];
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
 }  // namespace
 
 nlohmann::json StudySpec::to_json() const {
@@ -283,6 +345,18 @@ StudyPlan plan_study(StudySpec spec, const std::optional<std::filesystem::path>&
   plan.spec = std::move(spec);
   const StudySpec& s = plan.spec;
   const auto never = plan.out / ".not-a-run";  // a folder that is never written: planning a fresh run writes nothing
+  // The rows of the study's runs.csv, by arm and run: a run whose folder is gone is finished if its row says so.
+  std::map<std::pair<std::string, int>, std::map<std::string, std::string>> rows;
+  if (std::error_code ec; std::filesystem::is_regular_file(plan.out / "runs.csv", ec))
+    for (auto& row : read_runs_csv(plan.out / "runs.csv")) {
+      int index = -1;
+      try {
+        index = std::stoi(row["run"]);
+      } catch (const std::exception&) {
+        continue;  // not a row this study wrote
+      }
+      rows[{row["arm"], index}] = std::move(row);
+    }
   std::vector<std::vector<StudyRun>> per_arm(s.arms.size());
   std::vector<std::vector<ResolvedExperiment>> experiments(s.arms.size());
   for (std::size_t a = 0; a < s.arms.size(); ++a) {
@@ -307,6 +381,15 @@ StudyPlan plan_study(StudySpec spec, const std::optional<std::filesystem::path>&
       run.seed = *options.seed;
       run.dir = plan.out / arm.name / fmt::format("run-{:03}", i);
       run.state = folder_state(run.dir, experiment, arm.name);
+      run.identity = run_identity(experiment);
+      if (run.state == StudyRun::State::Pending) {
+        const auto row = rows.find({arm.name, i});
+        if (row != rows.end() && row->second["seed"] == std::to_string(run.seed) && !row->second["identity"].empty() &&
+            identity_matches(row->second["identity"], experiment)) {
+          run.state = StudyRun::State::Done;
+          run.recorded = row->second;
+        }
+      }
       if (run.state == StudyRun::State::Partial) {
         run.command = {"run", "--resume", run.dir.string(), "--quiet"};
       } else {
@@ -320,6 +403,12 @@ StudyPlan plan_study(StudySpec spec, const std::optional<std::filesystem::path>&
         check_continuation(experiments[src][static_cast<std::size_t>(i)], experiment, registry,
                            fmt::format("{}: arm '{}' from arm '{}'", arm.where, arm.name, s.arms[src].name));
         run.after = static_cast<std::size_t>(i) * s.arms.size() + src;
+        // A run to make needs its source's folder: a source known only by its row is run again.
+        StudyRun& source = per_arm[src][static_cast<std::size_t>(i)];
+        if (run.state == StudyRun::State::Pending && !source.recorded.empty()) {
+          source.state = StudyRun::State::Pending;
+          source.recorded.clear();
+        }
         if (run.state == StudyRun::State::Pending)
           run.command.insert(run.command.end(), {"--from", per_arm[src][static_cast<std::size_t>(i)].dir.string()});
       }
@@ -336,10 +425,19 @@ int write_runs_csv(const StudyPlan& plan) {
   std::vector<std::pair<const StudyRun*, nlohmann::json>> rows;
   std::set<std::string> fields;
   for (const StudyRun& run : plan.runs) {
+    nlohmann::json summary = nlohmann::json::object();
     const auto file = run.dir / "summary.json";
-    if (!std::filesystem::exists(file)) continue;
-    nlohmann::json summary = read_json(file, "summary");
-    if (!summary.is_object()) throw UsageError(fmt::format("{}: expected a JSON object", file.string()));
+    if (!run.recorded.empty()) {
+      // Cells as they were read (empty ones too, which keep their column), so that the row is written back as it was.
+      for (const auto& [k, v] : run.recorded) summary[k] = v;
+      for (const char* k : {"arm", "run", "seed"}) summary.erase(k);
+    } else if (std::filesystem::exists(file)) {
+      summary = read_json(file, "summary");
+      if (!summary.is_object()) throw UsageError(fmt::format("{}: expected a JSON object", file.string()));
+      summary["identity"] = run.identity;
+    } else {
+      continue;
+    }
     for (const auto& [k, v] : summary.items()) fields.insert(k);
     rows.emplace_back(&run, std::move(summary));
   }

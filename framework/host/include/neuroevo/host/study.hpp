@@ -26,10 +26,15 @@
 //     paired: [[sbb0, sbb1]]       # arms also compared seed by seed (Wilcoxon signed-rank on the differences)
 //
 // Output folder: study.yaml (the file as given), study.json (as resolved), <arm>/run-NNN/ (the runs), logs/,
-// runs.csv (one row per finished run: arm, run, seed and every summary field), then the analysis step's report.md,
-// statistics.json and figures/.
+// runs.csv (one row per finished run: arm, run, seed, every summary field and the run's identity), then the analysis
+// step's report.md, statistics.json and figures/.
+//
+// runs.csv is also the study's record: a run whose folder is gone (a study carried to another machine with only its
+// runs.csv) counts as finished when runs.csv holds its arm, run and seed with a matching identity, and its row is
+// kept. Only an arm that starts `from` it needs the folder again: then it is run again (same seed, same result).
 #include <cstdint>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -71,6 +76,9 @@ struct StudyRun {
   std::uint64_t seed = 0;
   std::filesystem::path dir;
   enum class State { Pending, Partial, Done } state = State::Pending;
+  std::string identity;  // run_identity of the run's experiment
+  // A finished run known only by its row of runs.csv (its folder is gone): the row's cells by column.
+  std::map<std::string, std::string> recorded;
   std::vector<std::string> command;  // `neuroevo` arguments that make (or continue) the run, without --threads
   // The run (index into StudyPlan::runs) that must be finished before this one starts (StudyArm::from).
   std::optional<std::size_t> after;
