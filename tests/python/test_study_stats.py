@@ -109,6 +109,19 @@ class Paired(unittest.TestCase):
         self.assertAlmostEqual(r["p"], 2 / 64)
         self.assertTrue(r["significant"])
 
+    def test_ratio_of_means_with_a_bootstrap_interval(self):
+        x = {k: 10.0 + (k % 3) for k in range(1, 21)}
+        y = {k: 2.0 * v + (1.0 if k % 2 else -1.0) for k, v in x.items()}
+        r = st.paired(x, y)
+        mx, my = sum(x.values()) / 20, sum(y.values()) / 20
+        self.assertAlmostEqual(r["ratio"], my / mx)
+        self.assertLess(r["ratio_low"], r["ratio"])
+        self.assertGreater(r["ratio_high"], r["ratio"])
+        self.assertGreater(r["ratio_low"], 1.8)  # y is about twice x in every seed: a narrow interval around 2
+        self.assertLess(r["ratio_high"], 2.2)
+        self.assertEqual(st.paired(x, y), r)  # the same interval each time
+        self.assertIsNone(st.paired({1: 0, 2: 0}, {1: 1, 2: 2})["ratio"])  # no ratio over a mean of 0
+
     def test_identical_arms_have_no_test(self):
         r = st.paired({1: 3, 2: 4}, {1: 3, 2: 4})
         self.assertIsNone(r["test"])

@@ -125,15 +125,45 @@ def pairwise(groups: dict) -> list[dict]:
     return out
 
 
+def ratio_of_means(x: list, y: list) -> dict:
+    """mean(y) / mean(x) of paired samples (the paper's "×1.62" of a second level over its first), with a 95 %
+    bootstrap interval over the pairs (scipy.stats.bootstrap, paired, BCa; percentile where BCa cannot be had; a
+    fixed generator, so the report is the same each time). None where x's mean is 0 or fewer than 3 pairs."""
+    x, y = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    if x.size == 0 or x.mean() == 0:
+        return {"ratio": None, "ratio_low": None, "ratio_high": None}
+    ratio = float(y.mean() / x.mean())
+    if x.size < 3 or not (np.any(x != x[0]) or np.any(y != y[0])):
+        return {"ratio": ratio, "ratio_low": None, "ratio_high": None}
+
+    def of_means(a, b, axis=-1):
+        ma = np.mean(a, axis=axis)
+        return np.mean(b, axis=axis) / np.where(ma == 0, np.nan, ma)
+
+    interval = None
+    for method in ("BCa", "percentile"):
+        with np.errstate(all="ignore"), warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            r = stats.bootstrap((x, y), of_means, paired=True, vectorized=True, n_resamples=9999,
+                                confidence_level=0.95, method=method, random_state=np.random.default_rng(12345))
+        low, high = float(r.confidence_interval.low), float(r.confidence_interval.high)
+        if math.isfinite(low) and math.isfinite(high):
+            interval = (low, high)
+            break
+    return {"ratio": ratio, "ratio_low": interval[0] if interval else None,
+            "ratio_high": interval[1] if interval else None}
+
+
 def paired(x: dict, y: dict) -> dict:
     """Two arms run on the same seeds (x and y map seed to value): the Wilcoxon signed-rank test on the per-seed
     differences y - x (seeds with no difference dropped first, so scipy's exact distribution applies to small
-    samples), with the counts of seeds where y is higher, lower and equal, and the mean difference. Seeds found in
-    only one arm are left out."""
+    samples), with the counts of seeds where y is higher, lower and equal, the mean difference and the ratio of the
+    means with its bootstrap interval (ratio_of_means). Seeds found in only one arm are left out."""
     seeds = sorted(k for k in x if k in y and x[k] is not None and y[k] is not None)
     d = np.asarray([float(y[k]) - float(x[k]) for k in seeds], dtype=float)
     out = {"n": int(d.size), "higher": int((d > 0).sum()), "lower": int((d < 0).sum()), "equal": int((d == 0).sum()),
            "mean_difference": float(d.mean()) if d.size else None}
+    out |= ratio_of_means([float(x[k]) for k in seeds], [float(y[k]) for k in seeds])
     if not np.any(d != 0):
         return out | {"test": None, "p": None, "significant": False, "reason": "no seed differs"}
     r = stats.wilcoxon(d[d != 0])

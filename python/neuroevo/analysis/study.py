@@ -210,13 +210,18 @@ def write_report(study_dir, spec, result, labels, measures):
     if result.get("paired"):
         L += ["", "## Paired by seed", "",
               "Arm B against arm A on the seeds both ran: the Wilcoxon signed-rank test on the differences B − A "
-              "(seeds with no difference left out), in runs.csv's unit (test starts, for the test counts).", "",
-              "| A | B | measure | seeds | B higher / lower / equal | mean difference | Wilcoxon p |",
-              "|---|---|---|---:|---|---:|---:|"]
+              "(seeds with no difference left out), in runs.csv's unit (test starts, for the test counts); and the "
+              "ratio of B's mean to A's over those seeds (the paper's ×1.62 for SBB 1 over SBB 0) with a 95 % "
+              "bootstrap interval over the seeds (BCa, 9 999 resamples).", "",
+              "| A | B | measure | seeds | B higher / lower / equal | mean difference | Wilcoxon p | B / A (95 % CI) |",
+              "|---|---|---|---:|---|---:|---:|---|"]
         for c in (c for c in result["paired"] if c["n"]):
             verdict = " (significant at 0.05)" if c["significant"] else ""
+            ratio = "–" if c.get("ratio") is None else f"×{fmt(c['ratio'])}" + (
+                f" ({fmt(c['ratio_low'])} – {fmt(c['ratio_high'])})" if c.get("ratio_low") is not None else "")
             L.append(f"| {labels[c['a']]} | {labels[c['b']]} | {c['measure']} | {c['n']} | {c['higher']} / "
-                     f"{c['lower']} / {c['equal']} | {fmt(c['mean_difference'])} | {fmt(c['p'])}{verdict} |")
+                     f"{c['lower']} / {c['equal']} | {fmt(c['mean_difference'])} | {fmt(c['p'])}{verdict} | "
+                     f"{ratio} |")
     if result["paper"]:
         L += ["", "## Against the paper", "",
               "| arm | measure | paper | ours: mean (95 % CI) | paper's value inside? |", "|---|---|---:|---|---|"]
