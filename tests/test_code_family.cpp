@@ -3,6 +3,7 @@
 // unique bids, pruning, the frozen champion; and the training points' spread columns every task with starts logs.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <set>
@@ -10,6 +11,7 @@
 #include "acrobot/acrobot_task.hpp"
 #include "neuroevo/errors.hpp"
 #include "neuroevo/evaluator.hpp"
+#include "neuroevo/host/study.hpp"
 #include "neuroevo/point_population.hpp"
 #include "sbb/sbb.hpp"
 #include "support/cli.hpp"
@@ -338,6 +340,38 @@ TEST(CodeFamily, SettingsOffByDefaultAndBadCombinationsRefused) {
                                 "--set", "algorithm.point_parent=best", "--out", "/nonexistent/never"});
   EXPECT_EQ(q.exit_code, 2);
   EXPECT_NE(q.err.find("point_parent"), std::string::npos) << q.err;
+}
+
+TEST(CodeFamily, TheShippedConfigsAreTheStudysAllFiveArms) {
+  // configs/paper/acrobot_generalization_{sbb,hsbb,neat}_code_family.yaml run what the code-family study's arms
+  // sbb0_all, sbb1_all and neat_all ran: the same task and algorithm, parameter for parameter, and the faithful
+  // configs they extend differ from them.
+  const auto study = plan_study(load_study(test::source_path("configs/paper/study_generalization_code_family.yaml")),
+                                std::filesystem::path("/nonexistent/never"), 1, test::registry());
+  const auto arm_identity = [&](const std::string& name) {
+    for (const auto& run : study.runs)
+      if (study.spec.arms[run.arm].name == name) return nlohmann::json::parse(run.identity);
+    ADD_FAILURE() << name;
+    return nlohmann::json();
+  };
+  const auto config_identity = [](const std::string& file) {
+    RunOptions options;
+    options.config = test::source_path("configs/paper/" + file);
+    options.seed = 1;
+    options.out = "/nonexistent/never";
+    return nlohmann::json::parse(run_identity(plan_experiment(options, test::registry()).runs.front().config));
+  };
+  for (const auto& [arm, file, faithful] : std::vector<std::array<std::string, 3>>{
+           {"sbb0_all", "acrobot_generalization_sbb_code_family.yaml", "acrobot_generalization_sbb.yaml"},
+           {"sbb1_all", "acrobot_generalization_hsbb_code_family.yaml", "acrobot_generalization_hsbb.yaml"},
+           {"neat_all", "acrobot_generalization_neat_code_family.yaml", "acrobot_generalization_neat.yaml"}}) {
+    SCOPED_TRACE(file);
+    const auto want = arm_identity(arm), got = config_identity(file), paper = config_identity(faithful);
+    for (const char* part : {"task", "task_params", "algorithm", "algorithm_params"})
+      EXPECT_EQ(got.at(part), want.at(part)) << part;
+    EXPECT_NE(got.at("algorithm_params"), paper.at("algorithm_params"));
+    EXPECT_EQ(got.at("task_params"), paper.at("task_params"));
+  }
 }
 
 TEST(SpreadColumns, GenerationsCsvAndTrainingPointsSurviveAResume) {
