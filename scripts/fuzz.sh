@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (preset "fuzz": clang with AddressSanitizer + UBSan, build-fuzz/) and runs each on a
 # working copy of its seed corpus (tests/fuzz/corpus/TARGET) for SECONDS (default 20).
-# Usage: scripts/fuzz.sh [SECONDS] [TARGET...]   targets: config checkpoint champion action_file (default: all)
+# Usage: scripts/fuzz.sh [SECONDS] [TARGET...]   targets: config checkpoint champion action_file runs_csv (default: all)
 # A finding (crash, sanitizer report, hang over 10 s, leak) stops with a non-zero exit and leaves the input in
 # build-fuzz/artifacts/TARGET/.
 set -euo pipefail
@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-20}
 shift || true
 targets=("$@")
-if ((${#targets[@]} == 0)); then targets=(config checkpoint champion action_file); fi
+if ((${#targets[@]} == 0)); then targets=(config checkpoint champion action_file runs_csv); fi
 if [[ ! -f build-fuzz/CMakeCache.txt ]]; then
   cmake --preset fuzz
 fi

@@ -417,6 +417,14 @@ TEST(Study, BadStudyFilesAreUsageErrorsThatWriteNothing) {
        ":5: analysis.paired[0]: 'a' paired with itself"},
       {"runs: 2\narms:\n  - {name: a, config: sbb.yaml}\nanalysis:\n  paired: [a]\n",
        ":5: analysis.paired[0]: expected two arm names"},
+      {"runs: 2\narms:\n  - {name: a, config: sbb.yaml}\nanalysis:\n  settings: {x: [a, c]}\n"
+       "  settings_measure: evaluations\n",
+       ":5: analysis.settings.x: 'c' is not an arm of this study"},
+      {"runs: 2\narms:\n  - {name: a, config: sbb.yaml}\nanalysis:\n  settings: {x: [a]}\n",
+       ":5: analysis.settings_measure: missing"},
+      {"runs: 2\narms:\n  - {name: a, config: sbb.yaml}\nanalysis:\n  measures: [evaluations]\n"
+       "  settings: {x: [a]}\n  settings_measure: episodes\n",
+       ":7: analysis.settings_measure: 'episodes' is not a measure of this study"},
       {"runs: 2\narms:\n  - {name: a, config: sbb.yaml, from: b}\n  - {name: b, config: sbb.yaml}\n",
        ":3: arms[0].from: 'b' is not an arm listed before this one"},
       {"runs: 2\narms:\n  - {name: a, config: sbb.yaml}\n  - {name: b, config: neat.yaml, from: a}\n",

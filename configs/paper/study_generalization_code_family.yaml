@@ -58,6 +58,17 @@ arms:
 analysis:
   measures: [test_champion_solved, test_population_mean_solved, test_population_union_solved]
   paired: [[sbb0, sbb1], [sbb0_all, sbb1_all], [sbb0_fresh, sbb1_fresh], [sbb0, sbb1_per_level]]
+  # Each reading of the paper as the arms that run it (a mechanism that NEAT or level 0 does not have leaves that
+  # arm literal), set against the paper's figures on the final population's mean host (the report ranks them).
+  settings_measure: test_population_mean_solved
+  settings:
+    literal: [sbb0, sbb1, neat]
+    all five: [sbb0_all, sbb1_all, neat_all]
+    fresh points: [sbb0_fresh, sbb1_fresh, neat_fresh]
+    point key: [sbb0_key, neat_key]
+    a point population per level: [sbb0, sbb1_per_level, neat]
+    unique bids: [sbb0_unique, neat]
+    pruning: [sbb0_prune, neat]
   success: solved
   paper:
     sbb0: {generalization: 4.92}

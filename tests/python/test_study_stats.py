@@ -190,6 +190,33 @@ class AgainstThePaper(unittest.TestCase):
             sa.paper_comparisons({"a": {"steps": 80}}, self.result(["test_champion_solved"]))
 
 
+class SettingsAgainstThePaper(unittest.TestCase):
+    def test_settings_ranked_by_figures_inside_then_by_error(self):
+        from neuroevo.analysis import study as sa
+        m = "test_population_mean_solved"
+        per_arm = {"lit0": (2.8, 2.0, 3.6), "lit1": (3.5, 2.4, 4.6), "new0": (5.6, 4.3, 6.9),
+                   "new1": (9.1, 6.9, 11.3), "off0": (4.0, 3.0, 6.0)}
+        result = {"measures": {m: {"per_arm": {a: {"mean": v[0], "mean_ci95": (v[1], v[2])}
+                                               for a, v in per_arm.items()}}},
+                  "paired": [{"a": "lit0", "b": "lit1", "measure": m, "ratio": 1.25, "ratio_low": 1.1,
+                              "ratio_high": 1.4},
+                             {"a": "new0", "b": "new1", "measure": m, "ratio": 1.6, "ratio_low": 1.4,
+                              "ratio_high": 1.8},
+                             {"a": "new0", "b": "new1", "measure": "other", "ratio": 9.0}]}
+        analysis = {"settings_measure": m, "paper": {a: {"generalization": 4.92 if a.endswith("0") else 7.95}
+                                                     for a in per_arm},
+                    "settings": {"literal": ["lit0", "lit1"], "new": ["new0", "new1"], "one": ["off0"]}}
+        sc = sa.setting_comparisons(analysis, result)
+        self.assertEqual(sc["ranked"], ["new", "one", "literal"])  # 3 of 3 inside; 1 of 1; 0 of 3
+        new = sc["settings"]["new"]
+        self.assertEqual((new["inside"], new["figures"]), (3, 3))
+        self.assertAlmostEqual(new["ratios"][0]["paper"], 7.95 / 4.92)
+        self.assertAlmostEqual(new["mean_relative_error"], (abs(5.6 / 4.92 - 1) + abs(9.1 / 7.95 - 1)) / 2)
+        self.assertEqual([r["inside"] for r in sc["settings"]["literal"]["arms"]], [False, False])
+        self.assertFalse(sc["settings"]["literal"]["ratios"][0]["inside"])  # 1.62 is outside 1.1 - 1.4
+        self.assertEqual(sa.setting_comparisons({}, result), {})
+
+
 class TestStartMaps(unittest.TestCase):
     def test_location_means_average_the_counted_starts_at_each_place(self):
         # Two headings at (25, 0), one at (50, 0); the third start at (25, 0) does not count.

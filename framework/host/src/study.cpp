@@ -91,7 +91,8 @@ nlohmann::json read_analysis(const Reader& r, const YAML::Node& node) {
   if (node.IsNull()) return a;
   if (!node.IsMap()) r.fail(node, "analysis", "expected a map");
   r.only(node, "analysis",
-         {"measures", "lower_is_better", "success", "reference", "reference_label", "paper", "paired"});
+         {"measures", "lower_is_better", "success", "reference", "reference_label", "paper", "paired", "settings",
+          "settings_measure"});
   for (const char* list : {"measures", "lower_is_better"}) {
     const std::string key = std::string("analysis.") + list;
     if (const auto m = node[list]) {
@@ -124,6 +125,24 @@ nlohmann::json read_analysis(const Reader& r, const YAML::Node& node) {
       if (first == second) r.fail(pair, key, fmt::format("'{}' paired with itself", first));
       a["paired"].push_back({first, second});
     }
+  }
+  if (const auto settings = node["settings"]) {
+    if (!settings.IsMap() || settings.size() == 0)
+      r.fail(settings, "analysis.settings", "expected a map of setting: [arm, ...], e.g. {literal: [sbb0, sbb1]}");
+    a["settings"] = nlohmann::json::object();
+    for (const auto& kv : settings) {
+      const std::string name = r.text(kv.first, "analysis.settings");
+      const std::string key = "analysis.settings." + name;
+      if (!kv.second.IsSequence() || kv.second.size() == 0) r.fail(kv.second, key, "expected a list of arms");
+      a["settings"][name] = nlohmann::json::array();
+      for (const auto& arm : kv.second) a["settings"][name].push_back(r.text(arm, key));
+    }
+    if (!node["settings_measure"])
+      r.fail(settings, "analysis.settings_measure", "missing (the measure the settings are set against the paper on)");
+  }
+  if (const auto m = node["settings_measure"]) {
+    if (!node["settings"]) r.fail(m, "analysis.settings_measure", "given without analysis.settings");
+    a["settings_measure"] = r.text(m, "analysis.settings_measure");
   }
   if (const auto s = node["success"]) a["success"] = r.text(s, "analysis.success");
   if (const auto ref = node["reference"]) a["reference"] = r.real(ref, "analysis.reference");
@@ -171,10 +190,11 @@ std::string csv_cell(const nlohmann::json& v) {
   return csv_cell(nlohmann::json(v.dump()));  // arrays and objects as their JSON text
 }
 
+}  // namespace
+
 // The rows of a runs.csv (as write_runs_csv writes it: a header, then cells quoted where they hold a comma, a quote or
-// a line break), each as column → cell. Throws UsageError naming the file and line of a malformed row.
-std::vector<std::map<std::string, std::string>> read_runs_csv(const std::filesystem::path& file) {
-  const std::string text = read_file(file);
+// a line break), each as column → cell. Throws UsageError naming `source` and the line of a malformed row.
+std::vector<std::map<std::string, std::string>> parse_runs_csv(const std::string& text, const std::string& source) {
   std::vector<std::vector<std::string>> lines;
   std::vector<int> first_line{1};  // the line each row starts on
   std::vector<std::string> cells;
@@ -183,7 +203,7 @@ std::vector<std::map<std::string, std::string>> read_runs_csv(const std::filesys
   int line = 1, quote_line = 1;
   const auto fail = [&](int at, const std::string& what) {
     throw UsageError(
-        fmt::format("{}:{}: {} (runs.csv is the study's record of its finished runs)", file.string(), at, what));
+        fmt::format("{}:{}: {} (runs.csv is the study's record of its finished runs)", source, at, what));
   };
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
@@ -223,6 +243,8 @@ std::vector<std::map<std::string, std::string>> read_runs_csv(const std::filesys
   std::vector<std::map<std::string, std::string>> rows;
   if (lines.empty()) return rows;
   const auto& header = lines.front();
+  if (const std::set<std::string> names(header.begin(), header.end()); names.size() != header.size())
+    fail(1, "a column named twice in the header");
   for (std::size_t r = 1; r < lines.size(); ++r) {
     if (lines[r].size() != header.size())
       fail(first_line[r], fmt::format("{} cells under a header of {}", lines[r].size(), header.size()));
@@ -232,8 +254,6 @@ std::vector<std::map<std::string, std::string>> read_runs_csv(const std::filesys
   }
   return rows;
 }
-
-}  // namespace
 
 nlohmann::json StudySpec::to_json() const {
   nlohmann::json arms_json = nlohmann::json::array();
@@ -325,6 +345,19 @@ StudySpec load_study(const std::filesystem::path& file) {
                             fmt::format("analysis.paper.{}.{}", arm, key),
                             fmt::format("not a measure of this study (analysis.measures: {})", measures.dump()));
     }
+  if (spec.analysis.contains("settings"))
+    for (const auto& [setting, members] : spec.analysis["settings"].items())
+      for (const auto& arm : members)
+        if (!names.contains(arm.get<std::string>()))
+          throw ConfigError(where(file, root["analysis"]["settings"][setting].Mark()), "analysis.settings." + setting,
+                            fmt::format("'{}' is not an arm of this study", arm.get<std::string>()));
+  if (spec.analysis.contains("settings_measure") && spec.analysis.contains("measures")) {
+    const auto& measures = spec.analysis["measures"];
+    const std::string m = spec.analysis["settings_measure"].get<std::string>();
+    if (std::find(measures.begin(), measures.end(), m) == measures.end())
+      throw ConfigError(where(file, root["analysis"]["settings_measure"].Mark()), "analysis.settings_measure",
+                        fmt::format("'{}' is not a measure of this study (analysis.measures: {})", m, measures.dump()));
+  }
   if (spec.analysis.contains("paired"))
     for (std::size_t i = 0; i < spec.analysis["paired"].size(); ++i)
       for (const auto& arm : spec.analysis["paired"][i])
@@ -348,7 +381,7 @@ StudyPlan plan_study(StudySpec spec, const std::optional<std::filesystem::path>&
   // The rows of the study's runs.csv, by arm and run: a run whose folder is gone is finished if its row says so.
   std::map<std::pair<std::string, int>, std::map<std::string, std::string>> rows;
   if (std::error_code ec; std::filesystem::is_regular_file(plan.out / "runs.csv", ec))
-    for (auto& row : read_runs_csv(plan.out / "runs.csv")) {
+    for (auto& row : parse_runs_csv(read_file(plan.out / "runs.csv"), (plan.out / "runs.csv").string())) {
       int index = -1;
       try {
         index = std::stoi(row["run"]);

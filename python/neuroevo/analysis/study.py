@@ -81,6 +81,61 @@ def paper_comparisons(paper, result):
                                     "high": high, "inside": low is not None and low <= value <= high})
     return comparisons
 
+def setting_comparisons(analysis: dict, result: dict) -> dict:
+    """analysis.settings: each a reading of the paper as a set of arms. Per setting, each arm's settings_measure
+    against the paper's figure for it (its own key, or `generalization` for a test-set reading), whether the figure
+    is inside our 95 % interval and how far off it is (|ours / paper − 1|); each analysis.paired pair inside the
+    setting as the ratio of its means against the paper's ratio. The settings are ranked: most figures inside first,
+    then the smaller mean relative error of the arms."""
+    measure = analysis.get("settings_measure")
+    if not analysis.get("settings") or not measure:
+        return {}
+    if measure not in result["measures"]:
+        raise BadInput(f"analysis.settings_measure: '{measure}' is not a measure of this study")
+    paper = analysis.get("paper", {})
+
+    def figure(arm):
+        figs = paper.get(arm, {})
+        if measure in figs:
+            return figs[measure]
+        return figs.get("generalization") if measure in dict(GENERALIZATION) else None
+
+    out = {"measure": measure, "settings": {}}
+    for name, arms in analysis["settings"].items():
+        rows = []
+        for arm in arms:
+            d = result["measures"][measure]["per_arm"].get(arm)
+            value = figure(arm)
+            if d is None or value is None or d["mean"] is None:
+                rows.append({"arm": arm, "paper": value, "ours": d["mean"] if d else None, "low": None,
+                             "high": None, "inside": None, "relative_error": None})
+                continue
+            low, high = d["mean_ci95"]
+            rows.append({"arm": arm, "paper": value, "ours": d["mean"], "low": low, "high": high,
+                         "inside": low is not None and low <= value <= high,
+                         "relative_error": abs(d["mean"] / value - 1) if value else None})
+        ratios = []
+        for p in result.get("paired", []):
+            if p["measure"] != measure or p["a"] not in arms or p["b"] not in arms:
+                continue
+            fa, fb = figure(p["a"]), figure(p["b"])
+            if not fa or fb is None or p.get("ratio") is None:
+                continue
+            want = fb / fa
+            ratios.append({"a": p["a"], "b": p["b"], "paper": want, "ours": p["ratio"], "low": p.get("ratio_low"),
+                           "high": p.get("ratio_high"),
+                           "inside": p.get("ratio_low") is not None and p["ratio_low"] <= want <= p["ratio_high"]})
+        judged = [r for r in rows if r["inside"] is not None] + ratios
+        errors = [r["relative_error"] for r in rows if r["relative_error"] is not None]
+        out["settings"][name] = {"arms": rows, "ratios": ratios, "inside": sum(1 for r in judged if r["inside"]),
+                                 "figures": len(judged),
+                                 "mean_relative_error": sum(errors) / len(errors) if errors else None}
+    out["ranked"] = sorted(out["settings"], key=lambda n: (
+        -out["settings"][n]["inside"], out["settings"][n]["mean_relative_error"] if
+        out["settings"][n]["mean_relative_error"] is not None else float("inf")))
+    return out
+
+
 def compute(study_dir: Path) -> tuple[dict, list, dict, dict, dict, list]:
     """The statistics of a study: (spec, rows, labels, result, per-start tables, measures). No figure is drawn."""
     spec, rows = load(study_dir)
@@ -118,6 +173,7 @@ def compute(study_dir: Path) -> tuple[dict, list, dict, dict, dict, list]:
             result["paired"].append({"a": a, "b": b, "measure": m} | st.paired(by_seed(rows, a, m),
                                                                               by_seed(rows, b, m)))
     result["paper"] = paper_comparisons(paper, result)
+    result["settings"] = setting_comparisons(analysis, result)
     tables = per_start_tables(study_dir, rows, arms)
     result["per_test_start"] = per_start_statistics(tables, labels)
     curves = training_curves(study_dir, rows, labels)
@@ -237,6 +293,30 @@ def write_report(study_dir, spec, result, labels, measures):
             L.append(f"{labels.get(arm, arm)}: the paper's generalization figure ({fmt(close['paper'])} %) is closest "
                      f"to the {dict(GENERALIZATION)[close['measure']]} reading ({fmt(close['ours'])} %); inside the "
                      f"95 % interval of: {', '.join(inside) if inside else 'none'}.")
+    if result.get("settings"):
+        sc = result["settings"]
+        L += ["", "## Settings against the paper", "",
+              f"Each setting is a reading of the paper as a set of arms (analysis.settings), set against the paper's "
+              f"figures on {sc['measure']}: each arm's mean with its 95 % interval, and each seed-by-seed pair's "
+              f"ratio of means with its bootstrap interval. Ranked: most figures inside their intervals first, then "
+              f"the smaller mean relative error |ours / paper − 1| of the arms.", "",
+              "| setting | arm or pair | paper | ours (95 % CI) | inside? | off by |", "|---|---|---:|---|---|---:|"]
+        for name in sc["ranked"]:
+            e = sc["settings"][name]
+            for r in e["arms"]:
+                off = "–" if r["relative_error"] is None else f"{100 * r['relative_error']:.0f} %"
+                inside = "–" if r["inside"] is None else ("yes" if r["inside"] else "no")
+                ours = "–" if r["ours"] is None else f"{fmt(r['ours'])} ({fmt(r['low'])} – {fmt(r['high'])})"
+                L.append(f"| {name} | {labels.get(r['arm'], r['arm'])} | {fmt(r['paper'])} | {ours} | {inside} | {off} |")
+            for r in e["ratios"]:
+                ours = f"×{fmt(r['ours'])}" + (f" ({fmt(r['low'])} – {fmt(r['high'])})" if r["low"] is not None else "")
+                L.append(f"| {name} | {labels.get(r['b'], r['b'])} / {labels.get(r['a'], r['a'])} | ×{fmt(r['paper'])} | "
+                         f"{ours} | {'yes' if r['inside'] else 'no'} | – |")
+        best = sc["settings"][sc["ranked"][0]]
+        err = best["mean_relative_error"]
+        L += ["", f"Nearest the paper: **{sc['ranked'][0]}**, with {best['inside']} of its {best['figures']} figures "
+                  f"inside our intervals" + (f" and its arms off by {100 * err:.0f} % on average." if err is not None
+                                             else ".")]
     if result.get("training_spread"):
         spread = result["training_spread"]
         cols = [(c, n) for c, n in SPREAD if any(c in v for v in spread.values())]

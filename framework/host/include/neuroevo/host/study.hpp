@@ -24,6 +24,8 @@
 //     lower_is_better: [swing_up_steps]   # for the sentences and the best run
 //     paper: {sbb0: {success: 0.95, swing_up_steps: 102, generalization: 4.92}}   # the paper's figures, compared
 //     paired: [[sbb0, sbb1]]       # arms also compared seed by seed (Wilcoxon signed-rank on the differences)
+//     settings: {literal: [sbb0, sbb1, neat], fresh: [sbb0_fresh, sbb1_fresh, neat_fresh]}   # readings of the paper,
+//     settings_measure: test_population_mean_solved   # each a set of arms, ranked by how near they land to its figures
 //
 // Output folder: study.yaml (the file as given), study.json (as resolved), <arm>/run-NNN/ (the runs), logs/,
 // runs.csv (one row per finished run: arm, run, seed, every summary field and the run's identity), then the analysis
@@ -89,6 +91,10 @@ struct StudyPlan {
   std::filesystem::path out;
   std::vector<StudyRun> runs;  // run 0 of every arm, then run 1, ...: an unfinished study stays balanced
 };
+
+// The rows of a study's runs.csv, each as column → cell (a header, then cells quoted where they hold a comma, a quote
+// or a line break). Throws UsageError naming `source` (the file) and the line of a malformed row.
+std::vector<std::map<std::string, std::string>> parse_runs_csv(const std::string& text, const std::string& source);
 
 // Plans every run: checks each arm's config and overrides as `neuroevo run` would (trial build included) and that a
 // run folder already there was made by the same experiment. Writes nothing; throws UsageError.
