@@ -202,8 +202,7 @@ std::vector<std::map<std::string, std::string>> parse_runs_csv(const std::string
   bool quoted = false, in_quotes = false;
   int line = 1, quote_line = 1;
   const auto fail = [&](int at, const std::string& what) {
-    throw UsageError(
-        fmt::format("{}:{}: {} (runs.csv is the study's record of its finished runs)", source, at, what));
+    throw UsageError(fmt::format("{}:{}: {} (runs.csv is the study's record of its finished runs)", source, at, what));
   };
   for (std::size_t i = 0; i < text.size(); ++i) {
     const char c = text[i];
