@@ -366,8 +366,10 @@ arms:
     return all;
   }());
 
-  // A row of another experiment (the study's first arm now with other generations) is not its run.
+  // A record is never dropped: a row of another experiment (the first arm now with other generations) whose folder
+  // is gone, or a row the plan does not take (fewer runs), is a usage error that leaves runs.csv as it was.
   for (const char* arm : {"one", "two"}) std::filesystem::remove_all(out / arm);
+  const std::string kept_csv = slurp(out / "runs.csv");
   const auto other = s.dir.write("other.yaml", R"(name: from
 runs: 2
 first_seed: 4
@@ -375,10 +377,20 @@ arms:
   - {name: one, config: sbb.yaml, set: {algorithm.generations: 21}}
   - {name: two, config: sbb.yaml, set: {algorithm.levels: 2}}
 )");
-  auto plan = neuroevo::plan_study(neuroevo::load_study(other), out, std::nullopt, neuroevo::test::registry());
+  r = run_cli({"study", other.string(), "--out", out.string()});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("the row of one/run-000 was made by another experiment than arm 'one'"), std::string::npos)
+      << r.err;
+  r = run_cli({"study", file.string(), "--out", out.string(), "--runs", "1"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("its row of one/run-001 (seed 5) is not a run of this study as planned (1 runs per arm"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(slurp(out / "runs.csv"), kept_csv);
+  // The same study without the first arm's changed generations takes every row: all four runs are done.
+  auto plan = neuroevo::plan_study(neuroevo::load_study(file), out, std::nullopt, neuroevo::test::registry());
   ASSERT_EQ(plan.runs.size(), 4U);
-  for (const auto& run : plan.runs)
-    EXPECT_EQ(run.state == neuroevo::StudyRun::State::Done, run.arm == 1) << run.arm << " " << run.index;
+  for (const auto& run : plan.runs) EXPECT_EQ(run.state, neuroevo::StudyRun::State::Done) << run.arm << run.index;
 
   // A runs.csv that is not one: a usage error naming the file and line, and nothing written.
   s.dir.write("out/runs.csv", lines(runs_csv)[0] + "one,0,4,\"open\nline\n");

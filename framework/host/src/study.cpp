@@ -377,18 +377,27 @@ StudyPlan plan_study(StudySpec spec, const std::optional<std::filesystem::path>&
   plan.spec = std::move(spec);
   const StudySpec& s = plan.spec;
   const auto never = plan.out / ".not-a-run";  // a folder that is never written: planning a fresh run writes nothing
-  // The rows of the study's runs.csv, by arm and run: a run whose folder is gone is finished if its row says so.
+  // The rows of the study's runs.csv that are records (they carry an identity), by arm and run: a run whose folder is
+  // gone is finished if its row says so. A record is never dropped: one the plan does not take is an error.
+  const auto runs_csv = plan.out / "runs.csv";
   std::map<std::pair<std::string, int>, std::map<std::string, std::string>> rows;
-  if (std::error_code ec; std::filesystem::is_regular_file(plan.out / "runs.csv", ec))
-    for (auto& row : parse_runs_csv(read_file(plan.out / "runs.csv"), (plan.out / "runs.csv").string())) {
+  if (std::error_code ec; std::filesystem::is_regular_file(runs_csv, ec))
+    for (auto& row : parse_runs_csv(read_file(runs_csv), runs_csv.string())) {
+      if (row["identity"].empty()) continue;  // written before runs.csv carried identities: its folder is the run
       int index = -1;
       try {
         index = std::stoi(row["run"]);
       } catch (const std::exception&) {
-        continue;  // not a row this study wrote
+        throw UsageError(fmt::format("{}: a row of arm '{}' has run '{}', not a run number", runs_csv.string(),
+                                     row["arm"], row["run"]));
       }
       rows[{row["arm"], index}] = std::move(row);
     }
+  std::size_t taken = 0;  // records the plan takes, as finished runs or for runs whose folders hold them
+  const auto seed_of = [](const std::map<std::string, std::string>& row) {
+    const auto it = row.find("seed");
+    return it == row.end() ? std::string() : it->second;
+  };
   std::vector<std::vector<StudyRun>> per_arm(s.arms.size());
   std::vector<std::vector<ResolvedExperiment>> experiments(s.arms.size());
   for (std::size_t a = 0; a < s.arms.size(); ++a) {
@@ -414,10 +423,15 @@ StudyPlan plan_study(StudySpec spec, const std::optional<std::filesystem::path>&
       run.dir = plan.out / arm.name / fmt::format("run-{:03}", i);
       run.state = folder_state(run.dir, experiment, arm.name);
       run.identity = run_identity(experiment);
-      if (run.state == StudyRun::State::Pending) {
-        const auto row = rows.find({arm.name, i});
-        if (row != rows.end() && row->second["seed"] == std::to_string(run.seed) && !row->second["identity"].empty() &&
-            identity_matches(row->second["identity"], experiment)) {
+      if (const auto row = rows.find({arm.name, i});
+          row != rows.end() && seed_of(row->second) == std::to_string(run.seed)) {
+        ++taken;
+        if (run.state == StudyRun::State::Pending) {
+          if (!identity_matches(row->second["identity"], experiment))
+            throw UsageError(fmt::format(
+                "{}: the row of {}/run-{:03} was made by another experiment than arm '{}' of the study now "
+                "describes, and its run folder is gone; move runs.csv away, or give the study another --out",
+                runs_csv.string(), arm.name, i, arm.name));
           run.state = StudyRun::State::Done;
           run.recorded = row->second;
         }
@@ -448,6 +462,18 @@ StudyPlan plan_study(StudySpec spec, const std::optional<std::filesystem::path>&
       per_arm[a].push_back(std::move(run));
     }
   }
+  if (taken < rows.size())
+    for (const auto& [key, row] : rows) {
+      const auto& [arm, index] = key;
+      const bool planned =
+          std::any_of(s.arms.begin(), s.arms.end(), [&](const StudyArm& a) { return a.name == arm; }) && index >= 0 &&
+          index < s.runs && seed_of(row) == std::to_string(s.first_seed + static_cast<std::uint64_t>(index));
+      if (!planned)
+        throw UsageError(fmt::format(
+            "{}: its row of {}/run-{:03} (seed {}) is not a run of this study as planned ({} runs per arm from seed "
+            "{}), and runs.csv would lose it; plan at least that run (--runs), or give the study another --out",
+            runs_csv.string(), arm, index, seed_of(row), s.runs, s.first_seed));
+    }
   for (int i = 0; i < s.runs; ++i)
     for (auto& arm_runs : per_arm) plan.runs.push_back(std::move(arm_runs[static_cast<std::size_t>(i)]));
   return plan;

@@ -33,7 +33,8 @@
 //
 // runs.csv is also the study's record: a run whose folder is gone (a study carried to another machine with only its
 // runs.csv) counts as finished when runs.csv holds its arm, run and seed with a matching identity, and its row is
-// kept. Only an arm that starts `from` it needs the folder again: then it is run again (same seed, same result).
+// kept. Only an arm that starts `from` it needs the folder again: then it is run again (same seed, same result). A
+// record is never dropped: one of another experiment, or one the plan does not take, is a UsageError.
 #include <cstdint>
 #include <filesystem>
 #include <map>
