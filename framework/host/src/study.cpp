@@ -464,7 +464,8 @@ StudyPlan plan_study(StudySpec spec, const std::optional<std::filesystem::path>&
   }
   if (taken < rows.size())
     for (const auto& [key, row] : rows) {
-      const auto& [arm, index] = key;
+      const std::string& arm = key.first;  // named, not bound: clang 14 cannot capture a structured binding
+      const int index = key.second;
       const bool planned =
           std::any_of(s.arms.begin(), s.arms.end(), [&](const StudyArm& a) { return a.name == arm; }) && index >= 0 &&
           index < s.runs && seed_of(row) == std::to_string(s.first_seed + static_cast<std::uint64_t>(index));
