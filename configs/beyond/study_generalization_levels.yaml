@@ -3,6 +3,7 @@
 # mechanism of configs/paper/study_generalization_code_family.yaml on. Each arm of the chain continues the one before
 # it (`from`), so the chain's arms read the same trees level by level. The arms sbb0_all and sbb1_all are that
 # study's very runs: copy its runs.csv (or run folders) into this study's --out folder and they are not run again.
+# docs/data/beyond_generalization_levels/runs.csv is this study's record so far (copy it in the same way).
 #   neuroevo study configs/beyond/study_generalization_levels.yaml [--runs N] [--jobs N]
 name: study_generalization_levels
 runs: 30
@@ -37,9 +38,17 @@ arms:
     config: ../paper/acrobot_generalization_hsbb.yaml
     from: l3_500
     set: {algorithm.generations: 500, algorithm.levels: 4}
+  # The same four-level trees, their champion named on 100 validation starts (never the test set): the fourth level
+  # again from the same three, so the population is l4_500's and only the champion may differ.
+  - name: l4_500_val
+    label: 4 levels of 500 + validation
+    config: ../paper/acrobot_generalization_hsbb.yaml
+    from: l3_500
+    set: {algorithm.generations: 500, algorithm.levels: 4, algorithm.champion: validation}
 analysis:
   measures: [test_champion_solved, test_population_mean_solved, test_population_union_solved]
-  paired: [[sbb1_all, l4_500], [sbb1_all, l2_500], [l1_500, l2_500], [l2_500, l3_500], [l3_500, l4_500]]
+  paired: [[sbb1_all, l4_500], [sbb1_all, l2_500], [l1_500, l2_500], [l2_500, l3_500], [l3_500, l4_500],
+           [l4_500, l4_500_val], [sbb1_all, l4_500_val]]
   paper:
     sbb0_all: {generalization: 4.92}
     sbb1_all: {generalization: 7.95}
