@@ -109,6 +109,15 @@ std::string column(const std::vector<std::vector<std::string>>& rows, std::size_
   return i < rows.at(row).size() ? rows[row][i] : std::string();
 }
 
+// Two levels from each one-level run of the same seed (`from`).
+const char* kFromStudy = R"(name: from
+runs: 2
+first_seed: 4
+arms:
+  - {name: one, config: sbb.yaml}
+  - {name: two, config: sbb.yaml, set: {algorithm.levels: 2}, from: one}
+)";
+
 struct Study {
   TempDir dir;
   std::filesystem::path file;
@@ -277,13 +286,7 @@ TEST(Study, AnArmFromAnotherArmContinuesItsRunsWithTheResultsOfRunsFromTheStart)
   // the same runs.csv (wall times aside); each continued run's log begins with the source's rows, wall times and all
   // (copied, not recomputed).
   Study s;
-  const auto from_file = s.dir.write("from.yaml", R"(name: from
-runs: 2
-first_seed: 4
-arms:
-  - {name: one, config: sbb.yaml}
-  - {name: two, config: sbb.yaml, set: {algorithm.levels: 2}, from: one}
-)");
+  const auto from_file = s.dir.write("from.yaml", kFromStudy);
   const auto plain_file = s.dir.write("plain.yaml", R"(name: plain
 runs: 2
 first_seed: 4
@@ -313,16 +316,10 @@ arms:
 TEST(Study, RunsWhoseFoldersAreGoneCountByTheirRowsOfRunsCsv) {
   // runs.csv is the study's record: with run folders gone (a study carried to another machine with only its
   // runs.csv), their rows count as finished runs and stay as they were; a run still to make that starts `from` a
-  // run known only by its row has that source run again, to the same result; a row of another experiment, or a
-  // runs.csv that is not one, does not count.
+  // run known only by its row has that source run again, to the same result; a row of another experiment, one the
+  // plan does not take, or a runs.csv that is not one, is a usage error.
   Study s;
-  const auto file = s.dir.write("from.yaml", R"(name: from
-runs: 2
-first_seed: 4
-arms:
-  - {name: one, config: sbb.yaml}
-  - {name: two, config: sbb.yaml, set: {algorithm.levels: 2}, from: one}
-)");
+  const auto file = s.dir.write("from.yaml", kFromStudy);
   const auto out = s.dir / "out";
   auto r = run_cli({"study", file.string(), "--out", out.string(), "--jobs", "2"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
