@@ -130,9 +130,12 @@ def setting_comparisons(analysis: dict, result: dict) -> dict:
         out["settings"][name] = {"arms": rows, "ratios": ratios, "inside": sum(1 for r in judged if r["inside"]),
                                  "figures": len(judged),
                                  "mean_relative_error": sum(errors) / len(errors) if errors else None}
-    out["ranked"] = sorted(out["settings"], key=lambda n: (
-        -out["settings"][n]["inside"], out["settings"][n]["mean_relative_error"] if
-        out["settings"][n]["mean_relative_error"] is not None else float("inf")))
+    def rank(name):
+        e = out["settings"][name]
+        err = e["mean_relative_error"]
+        return -e["inside"], err if err is not None else float("inf")
+
+    out["ranked"] = sorted(out["settings"], key=rank)
     return out
 
 
