@@ -67,19 +67,63 @@ def champion_file(run):
     for name in ("champion.json", "champion.json.gz"):
         if (run / name).exists():
             return run / name
-    sys.exit(f"combining.py: {run} holds no champion.json")
+    sys.exit(f"{pathlib.Path(sys.argv[0]).name}: {run} holds no champion.json")
 
 
-def combine(run, out, neuroevo):
-    """Writes FOLDER's files for one run folder and returns its combining.json."""
-    out.mkdir(parents=True, exist_ok=True)
+def load_tree(run):
+    """The run's champion: its file, the policy tree, and the level just below its root."""
     champion_path = champion_file(run)
     opener = gzip.open if champion_path.suffix == ".gz" else open
     with opener(champion_path, "rt") as f:
         tree = json.load(f)
     if tree.get("kind") != "sbb_policy_tree" or not tree.get("levels"):
-        sys.exit(f"combining.py: {champion_path} is not a policy tree with a level below its root")
-    level = len(tree["levels"]) - 1  # the level just below the root
+        sys.exit(f"{pathlib.Path(sys.argv[0]).name}: {champion_path} is not a policy tree with a level below its root")
+    return champion_path, tree, len(tree["levels"]) - 1
+
+
+def host_alone(tree, level, host):
+    """The host `host` of level `level` as the root of a tree of the levels below it."""
+    return dict(tree, levels=tree["levels"][:level], root=tree["levels"][level][host])
+
+
+def draw_policy_tree(run, out):
+    """out/policy_tree.png: the run's champion.dot drawn by Graphviz's dot, when it has one and dot is installed."""
+    dot = run / "champion.dot"
+    if dot.exists() and shutil.which("dot"):
+        subprocess.run(["dot", "-Tpng", str(dot), "-o", str(out / "policy_tree.png")], check=True)
+
+
+def arguments(doc):
+    """The command line both scripts share: RUN..., --out FOLDER and --neuroevo."""
+    ap = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("runs", nargs="+", metavar="RUN")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--neuroevo", default=str(ROOT / "build" / "bin" / "neuroevo"))
+    return ap
+
+
+def each_run(runs, out, one, fields, table, order=None):
+    """Calls one(run, folder) for every run folder, into out/<arm>-<run>/, and writes out/`table`: a row per run of
+    its arm, its run and the report's `fields` (a list's length), in `order` (a key of a row) when given."""
+    rows = []
+    for run in runs:
+        report = one(run, out / f"{run.parent.name}-{run.name}")
+        rows.append([run.parent.name, run.name] +
+                    [len(report[f]) if isinstance(report[f], list) else report[f] for f in fields])
+    if order is not None:
+        rows.sort(key=order)
+    out.mkdir(parents=True, exist_ok=True)
+    with open(out / table, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["arm", "run"] + fields)
+        w.writerows(rows)
+    return rows
+
+
+def combine(run, out, neuroevo):
+    """Writes FOLDER's files for one run folder and returns its combining.json."""
+    out.mkdir(parents=True, exist_ok=True)
+    champion_path, tree, level = load_tree(run)
     column = f"level{level}_host"
     task_args = task_arguments(run / "config.yaml")
     work = pathlib.Path(tempfile.mkdtemp(prefix="combining-"))
@@ -97,9 +141,8 @@ def combine(run, out, neuroevo):
         used = sorted({s["action"] for s in tree["root"]["symbionts"]}, key=lambda h: (-len(decides.get(h, ())), h))
         alone = {}
         for host in used:
-            part = dict(tree, levels=tree["levels"][:level], root=tree["levels"][level][host])
             file = work / f"host{host}.json"
-            file.write_text(json.dumps(part))
+            file.write_text(json.dumps(host_alone(tree, level, host)))
             alone[host] = {k for k, p in enumerate(evaluate(neuroevo, file, task_args)["test_points"])
                            if k in counted_set and p["solved"]}
         union = set().union(*alone.values())
@@ -134,36 +177,22 @@ def combine(run, out, neuroevo):
             draw_trajectory(rows, out / "trajectory.png", f"policy tree from θ1 = {float(start.split(',')[0]):.3f}")
         (out / "combining.json").write_text(json.dumps(report, indent=2) + "\n")
         draw_regions(points, counted, solved, decides, alone, column, out / "regions.png")
-        dot = run / "champion.dot"
-        if dot.exists() and shutil.which("dot"):
-            subprocess.run(["dot", "-Tpng", str(dot), "-o", str(out / "policy_tree.png")], check=True)
+        draw_policy_tree(run, out)
     finally:
         shutil.rmtree(work)
     return report
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("runs", nargs="+", metavar="RUN")
-    ap.add_argument("--out", required=True)
-    ap.add_argument("--neuroevo", default=str(ROOT / "build" / "bin" / "neuroevo"))
-    a = ap.parse_args()
+    a = arguments(__doc__).parse_args()
     out = pathlib.Path(a.out)
     runs = [pathlib.Path(r) for r in a.runs]
     if len(runs) == 1:
         print(json.dumps(combine(runs[0], out, a.neuroevo), indent=2))
         return
-    fields = ["arm", "run", "tree_solved", "tree_episodes_with_several_hosts", "best_host_alone_solved",
+    fields = ["tree_solved", "tree_episodes_with_several_hosts", "best_host_alone_solved",
               "hosts_alone_union_solved", "solved_by_no_host_alone", "hosts"]
-    rows = []
-    for run in runs:
-        report = combine(run, out / f"{run.parent.name}-{run.name}", a.neuroevo)
-        rows.append([run.parent.name, run.name] + [report[f] for f in fields[2:-1]] + [len(report["hosts"])])
-    out.mkdir(parents=True, exist_ok=True)
-    with open(out / "champions.csv", "w", newline="") as f:
-        w = csv.writer(f)
-        w.writerow(fields)
-        w.writerows(rows)
+    rows = each_run(runs, out, lambda run, folder: combine(run, folder, a.neuroevo), fields, "champions.csv")
     print(f"{len(rows)} champions: {out / 'champions.csv'}")
 
 

@@ -1,9 +1,11 @@
-"""scripts/combining.py on the golden quick two-level swing-up champion: its counts are those `neuroevo evaluate`
-gives for the tree and for each host played alone, and every counted start is decided by one of the root's hosts.
-Needs the executable (NEUROEVO_EXECUTABLE, set by CTest), not the compiled module."""
+"""scripts/combining.py and scripts/phases.py on the golden quick two-level swing-up champion: their counts are those
+`neuroevo evaluate` gives for the tree and for each host played alone, every counted start (combining.py) and every
+decision of the swing-up (phases.py) is one of the root's hosts'. Needs the executable (NEUROEVO_EXECUTABLE, set by
+CTest), not the compiled module."""
 
 import csv
 import json
+import math
 import os
 import shutil
 import subprocess
@@ -15,10 +17,29 @@ ROOT = Path(__file__).resolve().parents[2]
 TREE = ROOT / "tests" / "data" / "golden" / "quick" / "acrobot_swingup_hsbb" / "champion.json"
 
 
-def evaluate(exe, policy):
-    out = subprocess.run([exe, "evaluate", str(policy), "--task", "acrobot_swingup", "--set", "lc=0.5"],
-                         capture_output=True, text=True, check=True)
+def evaluate(exe, policy, trajectory=None):
+    args = [exe, "evaluate", str(policy), "--task", "acrobot_swingup", "--set", "lc=0.5"]
+    if trajectory is not None:
+        args += ["--trajectory", trajectory]
+    out = subprocess.run(args, capture_output=True, text=True, check=True)
+    if trajectory is not None:
+        return list(csv.DictReader(out.stdout.splitlines()))
     return json.loads(out.stdout)
+
+
+def run_script(script, exe, *args):
+    """Runs scripts/`script` with `args` and the executable `exe`; returns the finished process."""
+    return subprocess.run(["/usr/bin/python3", str(ROOT / "scripts" / script), *map(str, args), "--neuroevo", exe],
+                          capture_output=True, text=True)
+
+
+def run_folder(tmp):
+    """A run folder: the golden champion and its config's task section."""
+    run = tmp / "quick" / "run-000"
+    run.mkdir(parents=True)
+    (run / "champion.json").write_text(TREE.read_text())
+    (run / "config.yaml").write_text("task:\n  name: acrobot_swingup\n  lc: 0.5\n  velocity_rule: any\n")
+    return run
 
 
 @unittest.skipUnless(os.environ.get("NEUROEVO_EXECUTABLE"), "needs the neuroevo executable (NEUROEVO_EXECUTABLE)")
@@ -27,12 +48,8 @@ class Combining(unittest.TestCase):
         exe = os.environ["NEUROEVO_EXECUTABLE"]
         with tempfile.TemporaryDirectory() as tmp:
             tmp = Path(tmp)
-            run = tmp / "quick" / "run-000"  # a run folder: its champion and its config's task section
-            run.mkdir(parents=True)
-            (run / "champion.json").write_text(TREE.read_text())
-            (run / "config.yaml").write_text("task:\n  name: acrobot_swingup\n  lc: 0.5\n  velocity_rule: any\n")
-            done = subprocess.run(["/usr/bin/python3", str(ROOT / "scripts" / "combining.py"), str(run),
-                                   "--out", str(tmp / "out"), "--neuroevo", exe], capture_output=True, text=True)
+            run = run_folder(tmp)
+            done = run_script("combining.py", exe, run, "--out", tmp / "out")
             self.assertEqual(done.returncode, 0, done.stderr)
             report = json.loads((tmp / "out" / "combining.json").read_text())
             whole = evaluate(exe, TREE)
@@ -55,14 +72,43 @@ class Combining(unittest.TestCase):
             # Two runs: a folder each and one row each in champions.csv.
             other = tmp / "quick" / "run-001"
             shutil.copytree(run, other)
-            done = subprocess.run(["/usr/bin/python3", str(ROOT / "scripts" / "combining.py"), str(run), str(other),
-                                   "--out", str(tmp / "both"), "--neuroevo", exe], capture_output=True, text=True)
+            done = run_script("combining.py", exe, run, other, "--out", tmp / "both")
             self.assertEqual(done.returncode, 0, done.stderr)
             with open(tmp / "both" / "champions.csv") as f:
                 rows = list(csv.DictReader(f))
             self.assertEqual([(r["arm"], r["run"]) for r in rows], [("quick", "run-000"), ("quick", "run-001")])
             self.assertEqual({int(r["tree_solved"]) for r in rows}, {report["tree_solved"]})
             self.assertTrue((tmp / "both" / "quick-run-001" / "combining.json").exists())
+
+    def test_the_phases_are_the_swing_up_s_deciding_hosts(self):
+        exe = os.environ["NEUROEVO_EXECUTABLE"]
+        with tempfile.TemporaryDirectory() as tmp:
+            tmp = Path(tmp)
+            run = run_folder(tmp)
+            done = run_script("phases.py", exe, run, "--out", tmp / "out")
+            self.assertEqual(done.returncode, 0, done.stderr)
+            report = json.loads((tmp / "out" / "phases.json").read_text())
+            self.assertAlmostEqual(report["start"], 1.5 * math.pi)
+            rows = evaluate(exe, TREE, trajectory=repr(1.5 * math.pi))
+            self.assertEqual(report["decisions"], len(rows))
+            reached = [int(r["step"]) for r in rows if r["in_capture_region"] == "1"]
+            self.assertEqual(report["reaches_in"], reached[0] if reached else None)
+            # The phases cover the episode, decision by decision, with the trajectory's deciding host.
+            deciding = [int(r["level0_host"]) for r in rows]
+            self.assertEqual([p["host"] for p in report["phases"] for _ in range(p["length"])], deciding)
+            self.assertEqual(report["host_changes"], sum(1 for a, b in zip(deciding, deciding[1:]) if a != b))
+            self.assertEqual(sum(h["decisions"] for h in report["hosts"]), len(rows))
+            tree = json.loads(TREE.read_text())
+            self.assertEqual(sorted(h["host"] for h in report["hosts"]),
+                             sorted({s["action"] for s in tree["root"]["symbionts"]}))
+            # A host alone, played here without the script.
+            host = report["hosts"][0]
+            part = dict(tree, levels=[], root=tree["levels"][0][host["host"]])
+            (tmp / "part.json").write_text(json.dumps(part))
+            alone = [int(r["step"]) for r in evaluate(exe, tmp / "part.json", trajectory=repr(1.5 * math.pi))
+                     if r["in_capture_region"] == "1"]
+            self.assertEqual(host["alone_reaches_in"], alone[0] if alone else None)
+            self.assertTrue((tmp / "out" / "trajectory.png").stat().st_size > 0)
 
 
 if __name__ == "__main__":

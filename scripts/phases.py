@@ -1,0 +1,114 @@
+#!/usr/bin/python3
+"""Does a swing-up policy tree hand phases of its swing-up to different hosts (the paper's Figs. 3 and 4)?
+
+    /usr/bin/python3 scripts/phases.py RUN... --out FOLDER [--neuroevo build/bin/neuroevo] [--start THETA1]
+
+Each RUN is a run folder of a policy-tree algorithm (hsbb) on an Acrobot task, holding champion.json (or .gz) and
+config.yaml. The script asks `neuroevo evaluate --trajectory` for the champion's episode from the hanging start
+(θ1 = 3π/2, or --start) and reads which host of the level below the root took each decision (`level<l>_host`).
+Then it plays alone, from the same start, every host the root can hand a decision to (the host as the root of a
+tree of the levels below it; indices as in champion.dot, h<l>_<index>). For one RUN it writes to FOLDER, for
+several to FOLDER/<arm>-<run>/ each, plus FOLDER/phases.csv (one row per run, the runs that combine first):
+  phases.json      the tree's decisions to the capture region (null: not within the episode), how often the deciding
+                   host changes, the phases (runs of one deciding host: first decision, length, host), and per host
+                   its decisions in the tree and its own decisions to the capture region alone (null: never);
+                   `combines` is true when at least two hosts take at least `--share` of the decisions each and the
+                   tree reaches the capture region sooner than any of its hosts alone;
+  trajectory.png   the episode with the deciding host marked at every decision;
+  policy_tree.png  champion.dot drawn by Graphviz's dot, when the run has one and dot is installed.
+"""
+import itertools
+import json
+import math
+import pathlib
+import shutil
+import sys
+import tempfile
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "scripts"))
+from combining import (arguments, draw_policy_tree, draw_trajectory, each_run, evaluate, host_alone,  # noqa: E402
+                       load_tree, read_numbers, task_arguments)
+
+HANGING = 1.5 * math.pi
+
+
+def episode(neuroevo, policy, task_args, start, work):
+    """The policy's episode from `start`: its rows, and its decisions to the capture region (None: not reached)."""
+    rows_file = work / "trajectory.csv"
+    rows_file.write_text(evaluate(neuroevo, policy, task_args, trajectory=repr(start)))
+    rows = read_numbers(rows_file)
+    reached = next((int(r["step"]) for r in rows if r["in_capture_region"]), None)
+    return rows, reached
+
+
+def phases_of(run, out, neuroevo, start, share):
+    """Writes FOLDER's files for one run folder and returns its phases.json."""
+    out.mkdir(parents=True, exist_ok=True)
+    champion_path, tree, level = load_tree(run)
+    column = f"level{level}_host"
+    task_args = task_arguments(run / "config.yaml")
+    work = pathlib.Path(tempfile.mkdtemp(prefix="phases-"))
+    try:
+        whole = work / "tree.json"
+        whole.write_text(json.dumps(tree))
+        rows, reached = episode(neuroevo, whole, task_args, start, work)
+        deciding = [int(r[column]) for r in rows]
+        phases = []
+        first = 1
+        for host, group in itertools.groupby(deciding):
+            length = sum(1 for _ in group)
+            phases.append({"first": first, "length": length, "host": host})
+            first += length
+        hosts = []
+        for host in sorted({s["action"] for s in tree["root"]["symbionts"]}):
+            file = work / f"host{host}.json"
+            file.write_text(json.dumps(host_alone(tree, level, host)))
+            _, alone = episode(neuroevo, file, task_args, start, work)
+            hosts.append({"host": host, "decisions": deciding.count(host), "alone_reaches_in": alone})
+        hosts.sort(key=lambda h: (-h["decisions"], h["host"]))
+        alone = [h["alone_reaches_in"] for h in hosts if h["alone_reaches_in"] is not None]
+        major = [h for h in hosts if deciding and h["decisions"] >= share * len(deciding)]
+        report = {
+            "champion": str(champion_path),
+            "level": level,
+            "start": start,
+            "decisions": len(deciding),
+            "reaches_in": reached,
+            "host_changes": len(phases) - 1,
+            "hosts_deciding": sum(1 for h in hosts if h["decisions"] > 0),
+            "second_share": (hosts[1]["decisions"] / len(deciding)) if len(hosts) > 1 and deciding else 0.0,
+            "best_alone_reaches_in": min(alone) if alone else None,
+            "combines": reached is not None and len(major) >= 2 and all(reached < a for a in alone),
+            "hosts": hosts,
+            "phases": phases,
+        }
+        draw_trajectory(rows, out / "trajectory.png", f"policy tree from θ1 = {start:.3f}: "
+                        f"{'capture region at decision ' + str(reached) if reached else 'no capture'}")
+        (out / "phases.json").write_text(json.dumps(report, indent=2) + "\n")
+        draw_policy_tree(run, out)
+    finally:
+        shutil.rmtree(work)
+    return report
+
+
+def main():
+    ap = arguments(__doc__)
+    ap.add_argument("--start", type=float, default=HANGING, help="θ1 of the start (default: hanging, 3π/2)")
+    ap.add_argument("--share", type=float, default=0.2,
+                    help="the share of the decisions a host must take to count as one of the tree's phases' hosts")
+    a = ap.parse_args()
+    out = pathlib.Path(a.out)
+    runs = [pathlib.Path(r) for r in a.runs]
+    if len(runs) == 1:
+        print(json.dumps(phases_of(runs[0], out, a.neuroevo, a.start, a.share), indent=2))
+        return
+    fields = ["combines", "reaches_in", "best_alone_reaches_in", "hosts_deciding", "second_share", "host_changes"]
+    # The runs that combine first, then by the second host's share of the decisions, then by fewer changes.
+    rows = each_run(runs, out, lambda run, folder: phases_of(run, folder, a.neuroevo, a.start, a.share), fields,
+                    "phases.csv", order=lambda r: (not r[2], -r[6], r[7]))
+    print(f"{len(rows)} champions, {sum(1 for r in rows if r[2])} combine: {out / 'phases.csv'}")
+
+
+if __name__ == "__main__":
+    main()
