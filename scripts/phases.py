@@ -11,7 +11,8 @@ tree of the levels below it; indices as in champion.dot, h<l>_<index>). For one 
 several to FOLDER/<arm>-<run>/ each, plus FOLDER/phases.csv (one row per run, the runs that combine first):
   phases.json      the tree's decisions to the capture region (null: not within the episode), how often the deciding
                    host changes, the phases (runs of one deciding host: first decision, length, host), and per host
-                   its decisions in the tree and its own decisions to the capture region alone (null: never);
+                   its decisions in the tree, its own decisions to the capture region alone (null: never) and
+                   whether alone it plays the tree's very actions, decision for decision (a clone on this start);
                    `combines` is true when at least two hosts take at least `--share` of the decisions each and the
                    tree reaches the capture region sooner than any of its hosts alone;
   trajectory.png   the episode with the deciding host marked at every decision;
@@ -54,6 +55,7 @@ def phases_of(run, out, neuroevo, start, share):
         whole.write_text(json.dumps(tree))
         rows, reached = episode(neuroevo, whole, task_args, start, work)
         deciding = [int(r[column]) for r in rows]
+        actions = [r["action"] for r in rows]
         phases = []
         first = 1
         for host, group in itertools.groupby(deciding):
@@ -64,8 +66,9 @@ def phases_of(run, out, neuroevo, start, share):
         for host in sorted({s["action"] for s in tree["root"]["symbionts"]}):
             file = work / f"host{host}.json"
             file.write_text(json.dumps(host_alone(tree, level, host)))
-            _, alone = episode(neuroevo, file, task_args, start, work)
-            hosts.append({"host": host, "decisions": deciding.count(host), "alone_reaches_in": alone})
+            own, alone = episode(neuroevo, file, task_args, start, work)
+            hosts.append({"host": host, "decisions": deciding.count(host), "alone_reaches_in": alone,
+                          "alone_plays_the_tree_s_actions": [r["action"] for r in own] == actions})
         hosts.sort(key=lambda h: (-h["decisions"], h["host"]))
         alone = [h["alone_reaches_in"] for h in hosts if h["alone_reaches_in"] is not None]
         major = [h for h in hosts if deciding and h["decisions"] >= share * len(deciding)]

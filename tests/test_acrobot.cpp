@@ -200,6 +200,46 @@ TEST(AcrobotTask, ObservationsAreWrapped) {
   }
 }
 
+TEST(AcrobotTask, EnergyObservationIsTheEnergyToGoOfEachLanesState) {
+  // observe_energy: a fifth observation, E_upright − E(state): 2·g·(m1·lc1 + m2·(l1 + lc2)) = 39.2 J hanging at rest
+  // (Table 1, lc = 0.5), 0 at rest upright; after every decision it is energy_to_go of the lane's state bit for bit,
+  // and the states are those of the same episodes without it.
+  const auto plain = make_task("acrobot_generalization");
+  const auto task = make_task("acrobot_generalization", {{"observe_energy", {"true", "test"}}});
+  EXPECT_EQ(plain.observation_size(), 4);
+  ASSERT_EQ(task.observation_size(), 5);
+  EXPECT_EQ(task.observation_names().back(), "energy_to_go");
+  EXPECT_EQ(task.observation_bounds().high.size(), 5U);
+  EXPECT_NEAR(task.observation_bounds().high[4], 39.2, 1e-9);
+  Rng rng(5);
+  std::vector<Point> starts{{{kHanging}}, {{kPi / 2}}};
+  for (int k = 0; k < 9; ++k)
+    starts.push_back({{rng.uniform(0, 2 * kPi), rng.uniform(-kPi, kPi), rng.normal(0, 2), rng.normal(0, 4)}});
+  auto with = task.start(starts);
+  auto without = plain.start(starts);
+  EXPECT_NEAR(with->observations()(0, 4), 39.2, 1e-9);
+  EXPECT_NEAR(with->observations()(1, 4), 0.0, 1e-9);
+  ActionBatch step = actions_of(std::vector<int>(starts.size()));
+  int compared = 0;
+  while (with->any_active()) {
+    for (auto& a : step.index) a = static_cast<int>(rng.below(3));
+    with->step(step);
+    without->step(step);
+    for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(starts.size()); ++i) {
+      if (with->active()[static_cast<std::size_t>(i)] == 0) continue;
+      const auto& o = with->observations();
+      const State s{o(i, 0), o(i, 1), o(i, 2), o(i, 3)};
+      for (Eigen::Index j = 0; j < 4; ++j)
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(o(i, j)), std::bit_cast<std::uint64_t>(without->observations()(i, j)));
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(o(i, 4)),
+                std::bit_cast<std::uint64_t>(AcrobotTask::energy_to_go(task.settings().physics, s)));
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 100);
+  for (int i = 0; i < static_cast<int>(starts.size()); ++i) EXPECT_EQ(with->outcome(i), without->outcome(i));
+}
+
 TEST(AcrobotTask, BatchLanesMatchSingleEpisodes) {
   const auto task = make_task("acrobot_swingup");
   std::vector<Point> starts;
@@ -243,6 +283,7 @@ TEST(AcrobotTask, VectorLanesEqualTheScalarReferenceBitForBit) {
         starts.push_back({{rng.uniform(0, 2 * kPi), rng.uniform(-kPi, kPi), rng.normal(0, 3), rng.normal(0, 6)}});
     auto batch = task.start(starts);
     std::vector<State> ref;
+    ref.reserve(starts.size());
     for (const auto& p : starts)  // the task wraps a start's angles as it does after every decision
       ref.push_back({wrap_0_2pi(p.values[0]), wrap_pi(p.values[1]), p.values[2], p.values[3]});
     std::vector<int> steps(starts.size(), 0);

@@ -38,7 +38,7 @@ class AcrobotBatch final : public EpisodeBatch {
         k_(s.physics),
         n_(static_cast<int>(points.size())),
         padded_((points.size() + simd::kWidth - 1) / simd::kWidth * simd::kWidth),
-        obs_(n_, 4),
+        obs_(n_, s.observe_energy ? 5 : 4),
         active_(points.size(), 1),
         steps_(points.size(), 0),
         solved_(points.size(), 0),
@@ -136,12 +136,15 @@ class AcrobotBatch final : public EpisodeBatch {
     keep(kCapture, simd::select(r.in_capture, V(1.0), V(0.0)));
   }
 
-  // Observations: lane i's row holds the state in its slot.
+  // Observations: lane i's row holds the state in its slot (and, with observe_energy, its energy_to_go).
   void publish() {
     for (Eigen::Index j = 0; j < 4; ++j) {
       const double* c = column(static_cast<std::size_t>(j));
       for (Eigen::Index i = 0; i < n_; ++i) obs_(i, j) = c[slot_[static_cast<std::size_t>(i)]];
     }
+    if (!s_.observe_energy) return;
+    for (Eigen::Index i = 0; i < n_; ++i)
+      obs_(i, 4) = AcrobotTask::energy_to_go(s_.physics, {obs_(i, 0), obs_(i, 1), obs_(i, 2), obs_(i, 3)});
   }
 
   // Moves the running lanes to the first slots (in slot order, the ended ones after them) when they would fit in
@@ -224,6 +227,9 @@ SettingsSchema<Settings> settings(Variant v) {
       .real("start_theta1", &S::start_theta1, kHanging, 0.0, kTwoPi,
             "The swing-up start θ1 (rad); 3π/2 hangs straight down.")
       .integer("test_points", &S::test_points, 200, 1, 100000, "Test set: starts θ1 = k·2π/N, k = 0…N−1 (§3.4).")
+      .flag("observe_energy", &S::observe_energy, false,
+            "A fifth observation, energy_to_go = E_upright − E: the mechanical energy the Acrobot lacks to stand "
+            "upright at rest (not in the paper; docs/decisions.md).")
       .finish([](S& x) {
         x.physics.lc2 = x.physics.lc1;  // one key, both links
         if (x.physics.lc1 > x.physics.l1)
@@ -240,13 +246,25 @@ Settings defaults() {
 }
 
 std::vector<std::string> AcrobotTask::observation_names() const {
-  return {"theta1", "theta2", "dtheta1", "dtheta2"};
+  std::vector<std::string> names{"theta1", "theta2", "dtheta1", "dtheta2"};
+  if (s_.observe_energy) names.emplace_back("energy_to_go");
+  return names;
 }
 
 ObservationBounds AcrobotTask::observation_bounds() const {
   const double v1 = s_.physics.clip_velocity ? 4 * std::numbers::pi : std::numeric_limits<double>::infinity();
   const double v2 = s_.physics.clip_velocity ? 9 * std::numbers::pi : std::numeric_limits<double>::infinity();
-  return {{0.0, -std::numbers::pi, -v1, -v2}, {kTwoPi, std::numbers::pi, v1, v2}};
+  ObservationBounds b{{0.0, -std::numbers::pi, -v1, -v2}, {kTwoPi, std::numbers::pi, v1, v2}};
+  if (s_.observe_energy) {
+    b.low.push_back(-std::numeric_limits<double>::infinity());
+    b.high.push_back(energy_to_go(s_.physics, {kHanging, 0.0, 0.0, 0.0}));  // the least energy there is
+  }
+  return b;
+}
+
+double AcrobotTask::energy_to_go(const Physics& p, const State& s) {
+  const double upright = p.g * (p.m1 * p.lc1 + p.m2 * (p.l1 + p.lc2));
+  return upright - energy(p, s);
 }
 
 std::unique_ptr<EpisodeBatch> AcrobotTask::start(std::span<const Point> points) const {

@@ -30,6 +30,7 @@ struct Settings {
   double offset;        // ± offset of an offspring point from its parent
   double start_theta1;  // the swing-up start
   int test_points;
+  bool observe_energy;  // a fifth observation: the energy the Acrobot lacks to stand upright at rest
 };
 
 // The task's parameters bound to Settings; the variant sets p_pf's default.
@@ -41,9 +42,10 @@ class AcrobotTask final : public Task, public Starts {
  public:
   explicit AcrobotTask(Settings s) : s_(s) {}
 
-  int observation_size() const override { return 4; }
+  int observation_size() const override { return s_.observe_energy ? 5 : 4; }
   std::vector<std::string> observation_names() const override;
-  // θ1 ∈ [0, 2π], θ2 ∈ [−π, π] (wrapped after every decision); the velocities are unbounded unless clipped.
+  // θ1 ∈ [0, 2π], θ2 ∈ [−π, π] (wrapped after every decision); the velocities are unbounded unless clipped;
+  // energy_to_go (observe_energy) at most 2·E_upright, at rest hanging straight down, and unbounded below.
   ObservationBounds observation_bounds() const override;
   ActionSpace action_space() const override { return ActionSpace::discrete({-1.0, 0.0, 1.0}); }  // torque τ
   int max_steps() const override { return s_.max_steps; }
@@ -70,6 +72,9 @@ class AcrobotTask final : public Task, public Starts {
 
   // swing_up_steps, swing_up_fitness and the table champion_trajectory (the test set is judged by the runner).
   TaskReport report(const Policy& champion) const override;
+
+  // energy_to_go: E_upright − E(s), E_upright the energy at rest upright (0 there, 2·E_upright hanging at rest).
+  static double energy_to_go(const Physics& p, const State& s);
 
   // Test points within the position tolerance of upright: doing nothing already solves them.
   bool is_trivial(const Point& p) const;

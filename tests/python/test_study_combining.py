@@ -105,9 +105,11 @@ class Combining(unittest.TestCase):
             host = report["hosts"][0]
             part = dict(tree, levels=[], root=tree["levels"][0][host["host"]])
             (tmp / "part.json").write_text(json.dumps(part))
-            alone = [int(r["step"]) for r in evaluate(exe, tmp / "part.json", trajectory=repr(1.5 * math.pi))
-                     if r["in_capture_region"] == "1"]
+            own = evaluate(exe, tmp / "part.json", trajectory=repr(1.5 * math.pi))
+            alone = [int(r["step"]) for r in own if r["in_capture_region"] == "1"]
             self.assertEqual(host["alone_reaches_in"], alone[0] if alone else None)
+            self.assertEqual(host["alone_plays_the_tree_s_actions"],
+                             [float(r["action"]) for r in own] == [float(r["action"]) for r in rows])
             self.assertTrue((tmp / "out" / "trajectory.png").stat().st_size > 0)
 
 
