@@ -343,6 +343,15 @@ TEST(Study, RunsWhoseFoldersAreGoneCountByTheirRowsOfRunsCsv) {
   EXPECT_NE(r.err.find("(4 already done)"), std::string::npos) << r.err;
   EXPECT_EQ(slurp(out / "runs.csv"), runs_csv);
   EXPECT_FALSE(std::filesystem::exists(out / "one"));
+  // The same record saved with CRLF line breaks (RFC 4180, as a spreadsheet saves it): the same rows, written back as
+  // the study writes them.
+  std::string crlf;
+  for (const auto& line : lines(runs_csv)) crlf += line.substr(0, line.size() - 1) + "\r\n";
+  s.dir.write("out/runs.csv", crlf);
+  r = run_cli({"study", file.string(), "--out", out.string(), "--jobs", "2"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("(4 already done)"), std::string::npos) << r.err;
+  EXPECT_EQ(slurp(out / "runs.csv"), runs_csv);
 
   // Run 1 of arm two lost its row too: it is run again, and so is its source, known only by its row.
   std::string kept;

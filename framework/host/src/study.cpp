@@ -193,7 +193,8 @@ std::string csv_cell(const nlohmann::json& v) {
 }  // namespace
 
 // The rows of a runs.csv (as write_runs_csv writes it: a header, then cells quoted where they hold a comma, a quote or
-// a line break), each as column → cell. Throws UsageError naming `source` and the line of a malformed row.
+// a line break; lines may end in CRLF, as RFC 4180 has them), each as column → cell. Throws UsageError naming `source`
+// and the line of a malformed row.
 std::vector<std::map<std::string, std::string>> parse_runs_csv(const std::string& text, const std::string& source) {
   std::vector<std::vector<std::string>> lines;
   std::vector<int> first_line{1};  // the line each row starts on
@@ -220,6 +221,8 @@ std::vector<std::map<std::string, std::string>> parse_runs_csv(const std::string
       if (!cell.empty() || quoted) fail(line, "a quote inside an unquoted cell");
       quoted = in_quotes = true;
       quote_line = line;
+    } else if (c == '\r' && i + 1 < text.size() && text[i + 1] == '\n') {
+      continue;  // a CRLF line break (RFC 4180; a spreadsheet's save) is a line break
     } else if (c == ',' || c == '\n') {
       cells.push_back(std::move(cell));
       cell.clear();
