@@ -112,6 +112,20 @@ class Combining(unittest.TestCase):
                              [float(r["action"]) for r in own] == [float(r["action"]) for r in rows])
             self.assertTrue((tmp / "out" / "trajectory.png").stat().st_size > 0)
 
+            # --test-set: the decisions of the tree's episodes from the counted starts it solves, by the feet's height.
+            done = run_script("phases.py", exe, run, "--out", tmp / "set", "--test-set")
+            self.assertEqual(done.returncode, 0, done.stderr)
+            report = json.loads((tmp / "set" / "phases.json").read_text())
+            points = evaluate(exe, TREE)["test_points"]
+            solved = [p["start"][0] for p in points if p["counts"] and p["solved"]]
+            self.assertEqual(report["test_starts_solved"], len(solved))
+            self.assertGreater(len(solved), 0)
+            lengths = [len(evaluate(exe, TREE, trajectory=repr(s))) for s in solved]
+            self.assertEqual(sum(n for band in report["by_height"] for n in band["decisions"].values()), sum(lengths))
+            self.assertEqual(len(report["by_height"]), 8)
+            self.assertIn(report["start"], solved + [1.5 * math.pi])
+            self.assertTrue((tmp / "set" / "phases_by_height.png").stat().st_size > 0)
+
 
 if __name__ == "__main__":
     unittest.main()
