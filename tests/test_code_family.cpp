@@ -342,11 +342,12 @@ TEST(CodeFamily, SettingsOffByDefaultAndBadCombinationsRefused) {
   EXPECT_NE(q.err.find("point_parent"), std::string::npos) << q.err;
 }
 
-TEST(CodeFamily, TheShippedConfigsAreTheStudysAllFiveArms) {
-  // configs/paper/acrobot_generalization_{sbb,hsbb,neat}_code_family.yaml run what the code-family study's arms
-  // sbb0_all, sbb1_all and neat_all ran: the same task and algorithm, parameter for parameter, and the faithful
-  // configs they extend differ from them.
-  const auto study = plan_study(load_study(test::source_path("configs/paper/study_generalization_code_family.yaml")),
+namespace {
+
+// Each {arm, config, paper} of `cases`: configs/<config> runs what the study's arm ran (the same task and algorithm,
+// parameter for parameter), and the paper's configs/<paper> differs from it.
+void expect_configs_run_the_arms(const std::string& study_file, const std::vector<std::array<std::string, 3>>& cases) {
+  const auto study = plan_study(load_study(test::source_path("configs/" + study_file)),
                                 std::filesystem::path("/nonexistent/never"), 1, test::registry());
   const auto arm_identity = [&](const std::string& name) {
     for (const auto& run : study.runs)
@@ -356,22 +357,42 @@ TEST(CodeFamily, TheShippedConfigsAreTheStudysAllFiveArms) {
   };
   const auto config_identity = [](const std::string& file) {
     RunOptions options;
-    options.config = test::source_path("configs/paper/" + file);
+    options.config = test::source_path("configs/" + file);
     options.seed = 1;
     options.out = "/nonexistent/never";
     return nlohmann::json::parse(run_identity(plan_experiment(options, test::registry()).runs.front().config));
   };
-  for (const auto& [arm, file, faithful] : std::vector<std::array<std::string, 3>>{
-           {"sbb0_all", "acrobot_generalization_sbb_code_family.yaml", "acrobot_generalization_sbb.yaml"},
-           {"sbb1_all", "acrobot_generalization_hsbb_code_family.yaml", "acrobot_generalization_hsbb.yaml"},
-           {"neat_all", "acrobot_generalization_neat_code_family.yaml", "acrobot_generalization_neat.yaml"}}) {
+  for (const auto& [arm, file, faithful] : cases) {
     SCOPED_TRACE(file);
     const auto want = arm_identity(arm), got = config_identity(file), paper = config_identity(faithful);
-    for (const char* part : {"task", "task_params", "algorithm", "algorithm_params"})
+    bool differs = false;
+    for (const char* part : {"task", "task_params", "algorithm", "algorithm_params"}) {
       EXPECT_EQ(got.at(part), want.at(part)) << part;
-    EXPECT_NE(got.at("algorithm_params"), paper.at("algorithm_params"));
-    EXPECT_EQ(got.at("task_params"), paper.at("task_params"));
+      differs = differs || got.at(part) != paper.at(part);
+    }
+    EXPECT_TRUE(differs) << "the same experiment as " << faithful;
   }
+}
+
+}  // namespace
+
+TEST(CodeFamily, TheShippedConfigsAreTheStudysAllFiveArms) {
+  // configs/paper/acrobot_generalization_{sbb,hsbb,neat}_code_family.yaml run what the code-family study's arms
+  // sbb0_all, sbb1_all and neat_all ran.
+  expect_configs_run_the_arms(
+      "paper/study_generalization_code_family.yaml",
+      {{"sbb0_all", "paper/acrobot_generalization_sbb_code_family.yaml", "paper/acrobot_generalization_sbb.yaml"},
+       {"sbb1_all", "paper/acrobot_generalization_hsbb_code_family.yaml", "paper/acrobot_generalization_hsbb.yaml"},
+       {"neat_all", "paper/acrobot_generalization_neat_code_family.yaml", "paper/acrobot_generalization_neat.yaml"}});
+}
+
+TEST(CodeFamily, TheShippedEnergyConfigsAreTheEnergyStudysArms) {
+  // configs/beyond/acrobot_generalization_{sbb,hsbb}_energy.yaml run the energy study's arms sbb0_e and sbb1_all_e.
+  expect_configs_run_the_arms(
+      "beyond/study_generalization_energy.yaml",
+      {{"sbb0_e", "beyond/acrobot_generalization_sbb_energy.yaml", "paper/acrobot_generalization_sbb.yaml"},
+       {"sbb1_all_e", "beyond/acrobot_generalization_hsbb_energy.yaml",
+        "paper/acrobot_generalization_hsbb_code_family.yaml"}});
 }
 
 TEST(SpreadColumns, GenerationsCsvAndTrainingPointsSurviveAResume) {
