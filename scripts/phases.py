@@ -111,22 +111,24 @@ def phases_of(run, out, neuroevo, start, share, test_set=False):
     try:
         whole = work / "tree.json"
         whole.write_text(json.dumps(tree))
+        host_files = {}  # every host the root can hand a decision to, as a policy file of its own
+        for host in sorted({s["action"] for s in tree["root"]["symbionts"]}):
+            host_files[host] = work / f"host{host}.json"
+            host_files[host].write_text(json.dumps(host_alone(tree, level, host)))
         extra = {}
         if test_set:
-            points = evaluate(neuroevo, whole, task_args)["test_points"]
-            solved = [p["start"][0] for p in points if p.get("counts", True) and p["solved"]]
+            def counted_solved(policy):
+                return [p["start"][0] for p in evaluate(neuroevo, policy, task_args)["test_points"]
+                        if p.get("counts", True) and p["solved"]]
+            solved = counted_solved(whole)
             episodes = [(s, episode(neuroevo, whole, task_args, s, work)[0]) for s in solved]
-            alone = set()  # the counted starts some host the root can call solves alone
-            for host in sorted({s["action"] for s in tree["root"]["symbionts"]}):
-                file = work / f"host{host}.json"
-                file.write_text(json.dumps(host_alone(tree, level, host)))
-                alone |= {p["start"][0] for p in evaluate(neuroevo, file, task_args)["test_points"]
-                          if p.get("counts", True) and p["solved"]}
-            extra = {"test_starts_solved": len(solved), "solved_by_no_host_alone": len(set(solved) - alone),
+            solved_alone = set().union(*(counted_solved(f) for f in host_files.values()))
+            extra = {"test_starts_solved": len(solved), "solved_by_no_host_alone": len(set(solved) - solved_alone),
                      "by_height": by_height(episodes, column)}
             draw_by_height(extra["by_height"], out / "phases_by_height.png",
                            f"the deciding host by the feet's height: {len(solved)} counted test starts solved")
-            start = example_start(episodes, column, share, alone) or start
+            example = example_start(episodes, column, share, solved_alone)
+            start = start if example is None else example
         rows, reached = episode(neuroevo, whole, task_args, start, work)
         deciding = [int(r[column]) for r in rows]
         actions = [r["action"] for r in rows]
@@ -137,11 +139,9 @@ def phases_of(run, out, neuroevo, start, share, test_set=False):
             phases.append({"first": first, "length": length, "host": host})
             first += length
         hosts = []
-        for host in sorted({s["action"] for s in tree["root"]["symbionts"]}):
-            file = work / f"host{host}.json"
-            file.write_text(json.dumps(host_alone(tree, level, host)))
-            own, alone = episode(neuroevo, file, task_args, start, work)
-            hosts.append({"host": host, "decisions": deciding.count(host), "alone_reaches_in": alone,
+        for host, file in host_files.items():
+            own, reaches = episode(neuroevo, file, task_args, start, work)
+            hosts.append({"host": host, "decisions": deciding.count(host), "alone_reaches_in": reaches,
                           "alone_plays_the_tree_s_actions": [r["action"] for r in own] == actions})
         hosts.sort(key=lambda h: (-h["decisions"], h["host"]))
         alone = [h["alone_reaches_in"] for h in hosts if h["alone_reaches_in"] is not None]
