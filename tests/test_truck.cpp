@@ -195,3 +195,50 @@ TEST(TruckTask, TestGridCoverageIsMeasuredInGridSteps) {
   turned.values[3] += std::numbers::pi / 4;
   EXPECT_DOUBLE_EQ(starts.distance(grid[0], turned), 1.0);
 }
+
+TEST(TruckTask, BearingObservationIsTheDocksBearingFromTheTrailersRear) {
+  // observe_bearing: a fifth observation, the angle from the trailer's backing direction (−cos θt, −sin θt) to the
+  // dock as seen from the rear (−x, −y), over π. By hand at four starts, then after every decision of random episodes
+  // it is the angle between those two vectors (an independent form), and the episodes are those without it.
+  const auto plain = test::make_task("truck_reversal", {{"starts", {"uniform", "t"}}});
+  const auto task =
+      test::make_task("truck_reversal", {{"starts", {"uniform", "t"}}, {"observe_bearing", {"true", "t"}}});
+  EXPECT_EQ(plain->observation_size(), 4);
+  ASSERT_EQ(task->observation_size(), 5);
+  EXPECT_EQ(task->observation_names().back(), "dock_bearing/pi");
+  const double q = std::numbers::pi / 4;
+  std::vector<Point> starts{
+      {{50.0, 0.0, 0.0, 0.0}}, {{50.0, 50.0, 0.0, 0.0}}, {{50.0, 50.0, q, q}}, {{50.0, -50.0, 2 * q, 2 * q}}};
+  const std::vector<double> by_hand{0.0, 0.25, 0.0, -0.75};
+  Rng rng(7);
+  for (int k = 0; k < 12; ++k) {
+    const double t = rng.uniform(-1.5, 1.5);
+    starts.push_back({{rng.uniform(20, 100), rng.uniform(-60, 60), t, t + rng.uniform(-0.5, 0.5)}});
+  }
+  auto with = task->start(starts);
+  auto without = plain->start(starts);
+  for (std::size_t k = 0; k < by_hand.size(); ++k)
+    EXPECT_NEAR(with->observations()(static_cast<Eigen::Index>(k), 4), by_hand[k], 1e-15) << k;
+  ActionBatch steer(task->action_space(), static_cast<int>(starts.size()));
+  std::vector<double> state(8);
+  int compared = 0;
+  for (int decision = 0; decision < 400 && with->any_active(); ++decision) {
+    for (Eigen::Index i = 0; i < steer.values.rows(); ++i) steer.values(i, 0) = rng.uniform(-0.6, 0.6);
+    with->step(steer);
+    without->step(steer);
+    for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(starts.size()); ++i) {
+      ASSERT_EQ(with->active()[static_cast<std::size_t>(i)], without->active()[static_cast<std::size_t>(i)]);
+      if (with->active()[static_cast<std::size_t>(i)] == 0) continue;
+      const auto& o = with->observations();
+      for (Eigen::Index j = 0; j < 4; ++j)
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(o(i, j)), std::bit_cast<std::uint64_t>(without->observations()(i, j)));
+      with->info(static_cast<int>(i), state);
+      const double bx = -std::cos(state[2]), by = -std::sin(state[2]);
+      const double dx = -state[0], dy = -state[1];
+      const double angle = std::atan2(bx * dy - by * dx, bx * dx + by * dy);
+      ASSERT_NEAR(o(i, 4), angle / std::numbers::pi, 1e-12) << "lane " << i << ", decision " << decision;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 3000);
+}

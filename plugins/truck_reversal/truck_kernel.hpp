@@ -87,6 +87,14 @@ Verdict<V> judge(const Rules& rules, const StateV<V>& s) {
   return v;
 }
 
+// The dock's bearing from the trailer's rear, relative to the direction the trailer backs in, in (−π, π]: the rear
+// backs along θt + π and the dock lies along atan2(−y, −x) from it, so the bearing is atan2(y, x) − θt (wrapped).
+// 0 when the trailer backs straight at the dock; a docked trailer on the x axis has 0.
+template <class V>
+V dock_bearing(const StateV<V>& s) {
+  return angle_difference(vm::atan2(s.y, s.x), s.tt);
+}
+
 // Fitness in [0, 1]: docked at decision t of T: 0.5 + 0.5 (1 − t/T) (docked and fast beats docked); otherwise
 // 0.5 / (1 + error/10) at the end (close beats far, never as good as docked).
 template <class V>

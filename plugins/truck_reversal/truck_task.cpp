@@ -28,7 +28,12 @@ struct Settings {
   int max_steps;
   StartMode starts;
   double start_x_min, start_x_max, start_y, start_heading_deg;
+  bool observe_bearing;  // a fifth observation: the dock's bearing from the trailer's rear / π
 };
+
+int observation_count(const Settings& s) {
+  return s.observe_bearing ? 5 : 4;
+}
 
 // Koza's eight fitness cases (x, y, θt, θc): x ∈ {20, 40}, y ∈ {−50, 50}, θt ∈ {−π/2, π/2}, cab in line (README).
 std::vector<Point> koza_cases() {
@@ -57,7 +62,7 @@ class TruckBatch final : public EpisodeBatch {
       : s_(s),
         n_(static_cast<int>(points.size())),
         padded_((points.size() + simd::kWidth - 1) / simd::kWidth * simd::kWidth),
-        obs_(n_, 4),
+        obs_(n_, observation_count(s)),
         active_(points.size(), 1),
         steps_(points.size(), 0),
         lanes_(kColumns * padded_, 0.0) {
@@ -154,7 +159,8 @@ class TruckBatch final : public EpisodeBatch {
     keep(kEnd, end);
   }
 
-  // Observations (Koza's x, y, θt, θc − θt), scaled to about [−1, 1]: x / 100, y / 100, θt / π, (θc − θt) / (π/2).
+  // Observations (Koza's x, y, θt, θc − θt), scaled to about [−1, 1]: x / 100, y / 100, θt / π, (θc − θt) / (π/2);
+  // with observe_bearing also the dock's bearing from the trailer's rear / π (kernel::dock_bearing).
   void publish() {
     for (Eigen::Index i = 0; i < n_; ++i) {
       const auto u = static_cast<std::size_t>(i);
@@ -162,6 +168,9 @@ class TruckBatch final : public EpisodeBatch {
       obs_(i, 1) = column(1)[u] / 100.0;
       obs_(i, 2) = column(2)[u] / kPi;
       obs_(i, 3) = kernel::angle_difference(column(3)[u], column(2)[u]) / (kPi / 2);
+      if (s_.observe_bearing)
+        obs_(i, 4) =
+            kernel::dock_bearing(kernel::StateV<double>{column(0)[u], column(1)[u], column(2)[u], column(3)[u]}) / kPi;
     }
   }
 
@@ -178,9 +187,11 @@ class TruckTask final : public Task, public Starts {
  public:
   explicit TruckTask(Settings s) : s_(s) {}
 
-  int observation_size() const override { return 4; }
+  int observation_size() const override { return observation_count(s_); }
   std::vector<std::string> observation_names() const override {
-    return {"x/100", "y/100", "theta_trailer/pi", "(theta_cab-theta_trailer)/(pi/2)"};
+    std::vector<std::string> names{"x/100", "y/100", "theta_trailer/pi", "(theta_cab-theta_trailer)/(pi/2)"};
+    if (s_.observe_bearing) names.emplace_back("dock_bearing/pi");
+    return names;
   }
   ActionSpace action_space() const override {
     return ActionSpace::box({-s_.geometry.max_steer}, {s_.geometry.max_steer});
@@ -277,6 +288,9 @@ void register_truck(Registrar& r) {
       .real("start_y", &S::start_y, 60.0, 0.0, 1e4, "Uniform starts: |y| up to this.")
       .real("start_heading", &S::start_heading_deg, 90.0, 0.0, 180.0,
             "Uniform starts: |θt| up to this (degrees), the cab in line.")
+      .flag("observe_bearing", &S::observe_bearing, false,
+            "A fifth observation: the dock's bearing from the trailer's rear relative to its backing direction, "
+            "wrap(atan2(y, x) − θt) / π (0 backing straight at the dock). Not Koza's; off by default.")
       .finish([](S& x) {
         x.geometry.max_steer = x.max_steer_deg * kPi / 180.0;
         x.rules.jackknife = x.jackknife_deg * kPi / 180.0;
