@@ -5,7 +5,7 @@
 # level, judged on the 100-start test grid, never used for training or selection. The arms sbb and hsbb are that
 # study's very runs: copy the rows of docs/data/truck_study/runs.csv (or docs/data/truck_code_family/runs.csv) into
 # this study's --out folder and they are not run again.
-#   NEUROEVO_PLUGIN_PATH=build/plugins neuroevo study configs/beyond/truck_study_generalization_bearing.yaml
+#   NEUROEVO_PLUGIN_PATH=build/plugins neuroevo study configs/beyond/study_truck_bearing.yaml
 name: truck_study_generalization_bearing
 runs: 10
 set:
