@@ -2,11 +2,14 @@
 //   BM_TruckScalarStep/N    the truck kernel's scalar reference (truck_kernel.hpp, V = double), lane after lane
 //   BM_TruckKernelStep/N    the same kernel on simd::Batch, simd::kWidth lanes at a time (the same bits)
 //   BM_TruckBatchStep/N     the loaded plug-in's EpisodeBatch::step on N lanes (kernel + bookkeeping)
+//   BM_TruckBatchUnevenEnds/N  the same on N lanes whose episodes end far apart (after about 60 to 300 decisions: a
+//                           jackknife or the yard's edge), per running lane-decision
 //   BM_PinballBatchStep/N   the pinball plug-in's EpisodeBatch::step on N lanes (lockstep kernel, pinball_kernel.hpp)
 //                           on the simple table; BM_PinballHardBatchStep/N the same on the hard table
 // The plug-ins are loaded from build/plugins as `neuroevo` loads them.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <numbers>
 
 #include "bench_registry.hpp"
@@ -121,6 +124,40 @@ static void BM_TruckBatchStep(benchmark::State& state) {
   });
 }
 BENCHMARK(BM_TruckBatchStep)->Arg(1)->Arg(64);
+
+// Whole batches of episodes from the test grid's 100 starts (repeated), each lane holding its own constant steering
+// in ±0.6 rad: its episode ends when it jackknifes, leaves the yard or reaches the step limit, so the batch runs on
+// with fewer and fewer lanes, as an evaluation's batch does. Only running lanes' decisions count.
+static void BM_TruckBatchUnevenEnds(benchmark::State& state) {
+  const auto truck = task("truck_reversal");
+  const auto lanes = static_cast<int>(state.range(0));
+  std::vector<Point> starts;
+  starts.reserve(static_cast<std::size_t>(lanes));
+  const double q = std::numbers::pi / 4;
+  for (int i = 0; i < lanes; ++i) {
+    const int k = i % 100;
+    const double t = (k % 5 - 2) * q;
+    starts.push_back(Point{{25.0 * (1 + k / 25), 30.0 * (k / 5 % 5 - 2), t, t}});
+  }
+  ActionBatch actions(truck->action_space(), lanes);
+  for (int i = 0; i < lanes; ++i) {
+    const double golden = 0.6180339887498949 * i;
+    actions.values(i, 0) = 1.2 * (golden - std::floor(golden) - 0.5);
+  }
+  std::int64_t decisions = 0;
+  auto batch = truck->start(starts);
+  for (auto _ : state) {
+    for (const auto a : batch->active()) decisions += a;
+    batch->step(actions);
+    if (!batch->any_active()) {
+      state.PauseTiming();
+      batch = truck->start(starts);
+      state.ResumeTiming();
+    }
+  }
+  per_decision(state, decisions);
+}
+BENCHMARK(BM_TruckBatchUnevenEnds)->Arg(960);
 
 static void BM_PinballBatchStep(benchmark::State& state) {
   const auto table = task("pinball");

@@ -6,6 +6,8 @@
 #include <bit>
 #include <cmath>
 #include <numbers>
+#include <set>
+#include <span>
 
 #include "neuroevo/random.hpp"
 #include "neuroevo/trajectory.hpp"
@@ -241,4 +243,62 @@ TEST(TruckTask, BearingObservationIsTheDocksBearingFromTheTrailersRear) {
     }
   }
   EXPECT_GT(compared, 3000);
+}
+
+TEST(TruckTask, LanesOfABatchWhoseEpisodesEndApartAreTheEpisodesRunAlone) {
+  // A batch moves its running lanes together as others end (compaction): every lane's state after every decision,
+  // its reward and its outcome must still be those of the same episode run as a batch of one, bit for bit.
+  const auto task =
+      test::make_task("truck_reversal", {{"starts", {"uniform", "t"}}, {"observe_bearing", {"true", "t"}}});
+  const auto grid = task->starts()->test_points();
+  std::vector<Point> starts;
+  std::vector<double> steering;
+  for (std::size_t k = 0; k < 60; ++k) {
+    starts.push_back(grid[(k * 37) % grid.size()]);
+    const double golden = 0.6180339887498949 * static_cast<double>(k);
+    steering.push_back(1.2 * (golden - std::floor(golden) - 0.5));  // constant, in ±0.6 rad
+  }
+  const auto lanes = static_cast<int>(starts.size());
+  auto together = task->start(starts);
+  ActionBatch actions(task->action_space(), lanes);
+  for (int i = 0; i < lanes; ++i) actions.values(i, 0) = steering[static_cast<std::size_t>(i)];
+  std::vector<std::vector<std::array<double, 6>>> seen(starts.size());  // x, y, θt, θc, observation 4, reward
+  std::vector<double> info(8);
+  while (together->any_active()) {
+    std::vector<std::uint8_t> moving(together->active().begin(), together->active().end());
+    together->step(actions);
+    for (int i = 0; i < lanes; ++i) {
+      if (moving[static_cast<std::size_t>(i)] == 0) continue;
+      together->info(i, info);
+      seen[static_cast<std::size_t>(i)].push_back(
+          {info[0], info[1], info[2], info[3], together->observations()(i, 4), together->last_reward(i)});
+    }
+  }
+  std::set<std::size_t> lengths;
+  for (int i = 0; i < lanes; ++i) {
+    const auto u = static_cast<std::size_t>(i);
+    auto alone = task->start(std::span(starts).subspan(u, 1));
+    ActionBatch one(task->action_space(), 1);
+    one.values(0, 0) = steering[u];
+    std::size_t t = 0;
+    while (alone->any_active()) {
+      alone->step(one);
+      alone->info(0, info);
+      ASSERT_LT(t, seen[u].size()) << "lane " << i;
+      const std::array<double, 6> now{
+          info[0], info[1], info[2], info[3], alone->observations()(0, 4), alone->last_reward(0)};
+      for (std::size_t j = 0; j < now.size(); ++j)
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(now[j]), std::bit_cast<std::uint64_t>(seen[u][t][j]))
+            << "lane " << i << ", decision " << t + 1 << ", value " << j;
+      ++t;
+    }
+    EXPECT_EQ(t, seen[u].size()) << "lane " << i;
+    const Outcome a = alone->outcome(0), b = together->outcome(i);
+    EXPECT_EQ(a.steps, b.steps);
+    EXPECT_EQ(a.solved, b.solved);
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(a.fitness), std::bit_cast<std::uint64_t>(b.fitness));
+    lengths.insert(t);
+  }
+  EXPECT_GT(lengths.size(), 20U);  // the episodes really end apart
+  EXPECT_LT(*lengths.begin() * 3, *lengths.rbegin());
 }

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -55,7 +56,9 @@ std::vector<Point> test_grid() {
 }
 
 // Episodes from many starts in lockstep: structure-of-arrays columns padded to whole vector registers; the kernel
-// runs simd::kWidth lanes at a time and lanes that have ended keep their values.
+// runs simd::kWidth slots at a time and lanes that have ended keep their values. Episodes end anywhere between a few
+// decisions (a jackknife) and max_steps, so the running lanes move to the first slots (their order kept) whenever that
+// frees a register, as the Acrobot's batch does (docs/performance.md, "Lane compaction").
 class TruckBatch final : public EpisodeBatch {
  public:
   TruckBatch(const Settings& s, std::span<const Point> points)
@@ -64,11 +67,16 @@ class TruckBatch final : public EpisodeBatch {
         padded_((points.size() + simd::kWidth - 1) / simd::kWidth * simd::kWidth),
         obs_(n_, observation_count(s)),
         active_(points.size(), 1),
+        slot_(points.size()),
         steps_(points.size(), 0),
-        lanes_(kColumns * padded_, 0.0) {
+        lanes_(kColumns * padded_, 0.0),
+        moved_(lanes_.size(), 0.0) {
+    live_.reserve(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) {
       for (std::size_t j = 0; j < 4; ++j) column(j)[i] = points[i].values.at(j);
       column(kLive)[i] = 1.0;
+      slot_[i] = i;
+      live_.push_back(i);
     }
     // The start's own fitness (an episode that never moves is judged where it stands).
     for (std::size_t b = 0; b < padded_; b += simd::kWidth) judge_start<simd::Batch>(b);
@@ -82,29 +90,30 @@ class TruckBatch final : public EpisodeBatch {
   void step(const ActionBatch& actions) override {
     double* u = column(kSteer);
     double* ts = column(kTs);
-    for (std::size_t i = 0; i < active_.size(); ++i) {
-      if (active_[i] == 0) continue;
-      u[i] = actions.values(static_cast<Eigen::Index>(i), 0);
-      ts[i] = static_cast<double>(steps_[i] + 1);
+    for (const std::size_t i : live_) {
+      u[slot_[i]] = actions.values(static_cast<Eigen::Index>(i), 0);
+      ts[slot_[i]] = static_cast<double>(steps_[i] + 1);
     }
     for (std::size_t b = 0; b < padded_; b += simd::kWidth) advance<simd::Batch>(b);
-    const double* end = column(kEnd);
-    for (std::size_t i = 0; i < active_.size(); ++i) {
-      if (active_[i] == 0) continue;
-      const int t = ++steps_[i];
-      if (end[i] != 0.0 || t >= s_.max_steps) {
-        active_[i] = 0;
-        column(kLive)[i] = 0.0;
-      }
-    }
+    // The lanes that moved get their new observation (a lane that ends here keeps it as its last), then leave the
+    // live list if they ended: late in a batch only a few lanes of the many still run.
     publish();
+    const double* end = column(kEnd);
+    std::erase_if(live_, [&](const std::size_t i) {
+      const int t = ++steps_[i];
+      if (end[slot_[i]] == 0.0 && t < s_.max_steps) return false;
+      active_[i] = 0;
+      column(kLive)[slot_[i]] = 0.0;
+      return true;
+    });
+    compact();
   }
 
-  double last_reward(int lane) const override { return column(kFitness)[static_cast<std::size_t>(lane)]; }
+  double last_reward(int lane) const override { return column(kFitness)[slot_[static_cast<std::size_t>(lane)]]; }
 
   Outcome outcome(int lane) const override {
-    const auto u = static_cast<std::size_t>(lane);
-    return {column(kFitness)[u], column(kEnd)[u] == 1.0, steps_[u]};
+    const auto u = slot_[static_cast<std::size_t>(lane)];
+    return {column(kFitness)[u], column(kEnd)[u] == 1.0, steps_[static_cast<std::size_t>(lane)]};
   }
 
   std::vector<std::string> info_names() const override {
@@ -112,7 +121,7 @@ class TruckBatch final : public EpisodeBatch {
   }
 
   void info(int lane, std::span<double> out) const override {
-    const auto u = static_cast<std::size_t>(lane);
+    const auto u = slot_[static_cast<std::size_t>(lane)];
     const std::array<double, 8> v{column(0)[u],      column(1)[u],      column(2)[u],        column(3)[u],
                                   column(kSteer)[u], column(kError)[u], column(kFitness)[u], column(kEnd)[u]};
     std::copy_n(v.begin(), std::min(out.size(), v.size()), out.begin());
@@ -162,8 +171,9 @@ class TruckBatch final : public EpisodeBatch {
   // Observations (Koza's x, y, θt, θc − θt), scaled to about [−1, 1]: x / 100, y / 100, θt / π, (θc − θt) / (π/2);
   // with observe_bearing also the dock's bearing from the trailer's rear / π (kernel::dock_bearing).
   void publish() {
-    for (Eigen::Index i = 0; i < n_; ++i) {
-      const auto u = static_cast<std::size_t>(i);
+    for (const std::size_t lane : live_) {
+      const auto i = static_cast<Eigen::Index>(lane);
+      const std::size_t u = slot_[lane];
       obs_(i, 0) = column(0)[u] / 100.0;
       obs_(i, 1) = column(1)[u] / 100.0;
       obs_(i, 2) = column(2)[u] / kPi;
@@ -174,13 +184,42 @@ class TruckBatch final : public EpisodeBatch {
     }
   }
 
+  // Moves the running lanes to the first slots, their order kept, when they fit in fewer registers than they occupy.
+  void compact() {
+    const double* live = column(kLive);
+    std::size_t occupied = 0;
+    for (std::size_t b = 0; b < padded_; b += simd::kWidth)
+      occupied += std::any_of(live + b, live + b + simd::kWidth, [](double x) { return x > 0.0; }) ? 1 : 0;
+    if (occupied * simd::kWidth < live_.size() + simd::kWidth) return;  // already as few registers as can hold them
+    const auto n = static_cast<std::size_t>(n_);
+    std::vector<std::size_t> lane_at(n);  // slot → lane
+    for (std::size_t i = 0; i < n; ++i) lane_at[slot_[i]] = i;
+    std::vector<std::size_t> order;  // old slots in their new order: running lanes first
+    order.reserve(n);
+    for (std::size_t k = 0; k < n; ++k)
+      if (active_[lane_at[k]] != 0) order.push_back(k);
+    for (std::size_t k = 0; k < n; ++k)
+      if (active_[lane_at[k]] == 0) order.push_back(k);
+    for (std::size_t c = 0; c < kColumns; ++c) {
+      const double* from = column(c);
+      double* to = moved_.data() + c * padded_;
+      for (std::size_t k = 0; k < n; ++k) to[k] = from[order[k]];
+      std::copy(from + n, from + padded_, to + n);  // the padding slots stay as they are
+    }
+    lanes_.swap(moved_);
+    for (std::size_t k = 0; k < n; ++k) slot_[lane_at[order[k]]] = k;
+  }
+
   const Settings& s_;
   int n_;
   std::size_t padded_;
   Observations obs_;
   std::vector<std::uint8_t> active_;
+  std::vector<std::size_t> live_;  // the lanes still running, in lane order
+  std::vector<std::size_t> slot_;  // lane → its slot in the columns
   std::vector<int> steps_;
   std::vector<double> lanes_;
+  std::vector<double> moved_;  // compact()'s scratch columns
 };
 
 class TruckTask final : public Task, public Starts {
