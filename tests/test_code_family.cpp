@@ -395,6 +395,12 @@ TEST(CodeFamily, TheShippedEnergyConfigsAreTheEnergyStudysArms) {
         "paper/acrobot_generalization_hsbb_code_family.yaml"}});
 }
 
+TEST(CodeFamily, TheShippedTruckBearingConfigIsTheBearingStudysArm) {
+  // configs/beyond/truck_hsbb_bearing.yaml runs the truck bearing study's arm hsbb_b (a plug-in task).
+  expect_configs_run_the_arms("beyond/study_truck_bearing.yaml",
+                              {{"hsbb_b", "beyond/truck_hsbb_bearing.yaml", "truck/hsbb_uniform.yaml"}});
+}
+
 TEST(SpreadColumns, GenerationsCsvAndTrainingPointsSurviveAResume) {
   test::TempDir dir;
   const auto config = test::source_path("configs/quick/acrobot_generalization_sbb.yaml").string();
