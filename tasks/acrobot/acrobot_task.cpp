@@ -9,6 +9,7 @@
 
 #include "acrobot/acrobot_kernel.hpp"
 #include "neuroevo/errors.hpp"
+#include "neuroevo/lanes.hpp"
 #include "neuroevo/policy.hpp"
 #include "neuroevo/registry.hpp"
 #include "neuroevo/trajectory.hpp"
@@ -147,31 +148,9 @@ class AcrobotBatch final : public EpisodeBatch {
       obs_(i, 4) = AcrobotTask::energy_to_go(s_.physics, {obs_(i, 0), obs_(i, 1), obs_(i, 2), obs_(i, 3)});
   }
 
-  // Moves the running lanes to the first slots (in slot order, the ended ones after them) when they would fit in
-  // fewer registers than they occupy now.
+  // The running lanes to the first slots when that frees a register (neuroevo/lanes.hpp).
   void compact(std::size_t running) {
-    const double* live = column(kLive);
-    std::size_t occupied = 0;
-    for (std::size_t b = 0; b < padded_; b += simd::kWidth)
-      occupied += std::any_of(live + b, live + b + simd::kWidth, [](double x) { return x > 0.0; }) ? 1 : 0;
-    if (occupied * simd::kWidth < running + simd::kWidth) return;  // already as few registers as can hold them
-    const auto n = static_cast<std::size_t>(n_);
-    std::vector<std::size_t> lane_at(n);  // slot → lane
-    for (std::size_t i = 0; i < n; ++i) lane_at[slot_[i]] = i;
-    std::vector<std::size_t> order;  // old slots in their new order: running lanes first
-    order.reserve(n);
-    for (std::size_t k = 0; k < n; ++k)
-      if (active_[lane_at[k]] != 0) order.push_back(k);
-    for (std::size_t k = 0; k < n; ++k)
-      if (active_[lane_at[k]] == 0) order.push_back(k);
-    for (std::size_t c = 0; c < kColumns; ++c) {
-      const double* from = column(c);
-      double* to = moved_.data() + c * padded_;
-      for (std::size_t k = 0; k < n; ++k) to[k] = from[order[k]];
-      std::copy(from + n, from + padded_, to + n);  // the padding slots stay as they are
-    }
-    lanes_.swap(moved_);
-    for (std::size_t k = 0; k < n; ++k) slot_[lane_at[order[k]]] = k;
+    compact_lanes({lanes_, moved_, kColumns, padded_, kLive}, active_, slot_, running);
   }
 
   const Settings& s_;
