@@ -264,6 +264,31 @@ class TrainingPoints(unittest.TestCase):
             self.assertTrue((figures / "training_points.png").exists())
 
 
+class LearningCurves(unittest.TestCase):
+    """The learning curves come from the runs' generations.csv; a study analysed from its runs.csv alone, its run
+    folders gone, draws none rather than empty axes."""
+
+    def test_drawn_only_from_runs_that_kept_their_generations(self):
+        import tempfile
+        from neuroevo.analysis import figures as fg
+        with tempfile.TemporaryDirectory() as tmp:
+            study = Path(tmp)
+            figures = study / "figures"
+            figures.mkdir()
+            rows = [{"arm": "a", "run": 0.0}, {"arm": "a", "run": 1.0}]
+            made = []
+            fg.learning_curves(study, {}, rows, {"a": "A"}, figures, made)
+            self.assertEqual(made, [])
+            self.assertFalse((figures / "learning_curves.png").exists())
+            d = study / "a" / "run-001"
+            d.mkdir(parents=True)
+            (d / "generations.csv").write_text("generation,best_fitness,mean_fitness,wall_seconds\n"
+                                               "1,0.25,0.125,0.1\n2,0.5,0.25,0.2\n")
+            fg.learning_curves(study, {}, rows, {"a": "A"}, figures, made)
+            self.assertEqual(made, ["learning_curves"])
+            self.assertTrue((figures / "learning_curves.png").exists())
+
+
 class RunPictures(unittest.TestCase):
     """neuroevo.analysis.run: the generic pictures of a run folder and the ones its task declares in pictures.json,
     each drawn by the script the task names."""

@@ -56,6 +56,8 @@ def learning_curves(study_dir, spec, rows, labels, figures, made):
             if g.exists():
                 per_run.append(read_csv(g))
         curves[arm] = per_run
+    if not any(curves.values()):  # no run folder with its generations.csv (a study analysed from runs.csv alone)
+        return
     has_test = any(runs and "champion_test_solved" in runs[0][0] for runs in curves.values() if runs and runs[0])
     panels = columns if has_test else columns[:2]
     fig, axes = plt.subplots(1, len(panels), figsize=(5 * len(panels), 4))
