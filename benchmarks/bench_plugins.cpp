@@ -135,9 +135,10 @@ static void BM_TruckBatchUnevenEnds(benchmark::State& state) {
   starts.reserve(static_cast<std::size_t>(lanes));
   const double q = std::numbers::pi / 4;
   for (int i = 0; i < lanes; ++i) {
-    const int k = i % 100;
-    const double t = (k % 5 - 2) * q;
-    starts.push_back(Point{{25.0 * (1 + k / 25), 30.0 * (k / 5 % 5 - 2), t, t}});
+    const int k = i % 100;  // the test grid's order: x column k / 25, y row (k / 5) mod 5, heading k mod 5
+    const int column = k / 25, row = k / 5 % 5, heading = k % 5;
+    const double t = (heading - 2) * q;
+    starts.push_back(Point{{25.0 * (1 + column), 30.0 * (row - 2), t, t}});
   }
   ActionBatch actions(truck->action_space(), lanes);
   for (int i = 0; i < lanes; ++i) {
