@@ -63,6 +63,7 @@ analysis:
   lower_is_better: [swing_up_steps]
   reference: 82
   paired: [[sbb, neat]]
+  gains: [[[sbb, neat], [neat, sbb]]]
   paper:
     sbb: {generalization: 5.0}
 )";
@@ -184,7 +185,22 @@ TEST(Study, InterruptedAndContinuedEqualsUninterrupted) {
   EXPECT_EQ(paired[1].at("n"), 3);
   EXPECT_EQ((std::vector<int>{paired[1].at("higher"), paired[1].at("lower"), paired[1].at("equal")}),
             (std::vector<int>{higher, lower, equal}));
+  // Gains compared (analysis.gains): NEAT over SBB against SBB over NEAT, seed by seed. The second gain is the first
+  // negated, so the second is the larger exactly where SBB beat NEAT, and the quotient of the ratios is 1 / ratio².
+  const auto& gains = stats.at("gains");
+  ASSERT_EQ(gains.size(), 3u);  // one entry per measure
+  EXPECT_EQ(gains[1].at("measure"), "test_champion_solved");
+  EXPECT_EQ(gains[1].at("n"), 3);
+  EXPECT_EQ((std::vector<int>{gains[1].at("higher"), gains[1].at("lower"), gains[1].at("equal")}),
+            (std::vector<int>{lower, higher, equal}));
+  EXPECT_NEAR(gains[1].at("gain_second").get<double>(), -gains[1].at("gain_first").get<double>(), 1e-12);
+  EXPECT_NEAR(gains[1].at("gain_first").get<double>(), paired[1].at("mean_difference").get<double>(), 1e-12);
+  if (!paired[1].at("ratio").is_null()) {
+    const double ratio = paired[1].at("ratio").get<double>();
+    EXPECT_NEAR(gains[1].at("ratio_of_ratios").get<double>(), 1.0 / (ratio * ratio), 1e-9);
+  }
   const auto report = slurp(full / "report.md");
+  EXPECT_NE(report.find("## Gains compared"), std::string::npos);
   EXPECT_NE(report.find("## Generalization, three readings"), std::string::npos);
   EXPECT_NE(report.find("## Against the paper"), std::string::npos);
   EXPECT_NE(report.find("## Per test start: the mean share of the final populations solving it (%)"),
@@ -435,6 +451,13 @@ TEST(Study, BadStudyFilesAreUsageErrorsThatWriteNothing) {
        ":5: analysis.paired[0]: 'a' paired with itself"},
       {"runs: 2\narms:\n  - {name: a, config: sbb.yaml}\nanalysis:\n  paired: [a]\n",
        ":5: analysis.paired[0]: expected two arm names"},
+      {"runs: 2\narms:\n  - {name: a, config: sbb.yaml}\n  - {name: b, config: sbb.yaml}\nanalysis:\n"
+       "  gains: [[[a, b], [b, c]]]\n",
+       ":6: analysis.gains[0][1]: 'c' is not an arm of this study"},
+      {"runs: 2\narms:\n  - {name: a, config: sbb.yaml}\nanalysis:\n  gains: [[a, b]]\n",
+       ":5: analysis.gains[0][0]: expected two arm names"},
+      {"runs: 2\narms:\n  - {name: a, config: sbb.yaml}\nanalysis:\n  gains: [[[a, b]]]\n",
+       ":5: analysis.gains[0]: expected two arm pairs"},
       {"runs: 2\narms:\n  - {name: a, config: sbb.yaml}\nanalysis:\n  settings: {x: [a, c]}\n"
        "  settings_measure: evaluations\n",
        ":5: analysis.settings.x: 'c' is not an arm of this study"},

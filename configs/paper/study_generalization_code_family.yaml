@@ -58,6 +58,7 @@ arms:
 analysis:
   measures: [test_champion_solved, test_population_mean_solved, test_population_union_solved]
   paired: [[sbb0, sbb1], [sbb0_all, sbb1_all], [sbb0_fresh, sbb1_fresh], [sbb0, sbb1_per_level]]
+  gains: [[[sbb0, sbb1], [sbb0_all, sbb1_all]], [[sbb0, sbb1], [sbb0_fresh, sbb1_fresh]]]   # the second level's gain by setting
   # Each reading of the paper as the arms that run it (a mechanism that NEAT or level 0 does not have leaves that
   # arm literal), set against the paper's figures on the final population's mean host (the report ranks them).
   settings_measure: test_population_mean_solved

@@ -29,3 +29,4 @@ arms:
 analysis:
   measures: [test_champion_solved, test_population_mean_solved, test_population_union_solved]
   paired: [[sbb, hsbb], [sbb_cf, hsbb_cf]]   # level 0 of the two-level run of seed s is the one-level run of seed s
+  gains: [[[sbb, hsbb], [sbb_cf, hsbb_cf]]]   # does the second level gain more with the code family? seed by seed

@@ -122,6 +122,36 @@ class Paired(unittest.TestCase):
         self.assertEqual(st.paired(x, y), r)  # the same interval each time
         self.assertIsNone(st.paired({1: 0, 2: 0}, {1: 1, 2: 2})["ratio"])  # no ratio over a mean of 0
 
+    def test_gain_contrast_tests_the_difference_of_the_gains_by_seed(self):
+        a = {k: 10.0 + k for k in range(1, 9)}
+        b = {k: v + 1.0 for k, v in a.items()}  # gains 1
+        c = {k: 20.0 + k for k in range(1, 10)}  # seed 9 is not in a and b
+        d = {k: v + 3.0 + (k == 4) for k, v in c.items()}  # gains 3 (4 on seed 4)
+        r = st.gain_contrast(a, b, c, d)
+        self.assertEqual((r["n"], r["higher"], r["lower"], r["equal"]), (8, 8, 0, 0))
+        self.assertAlmostEqual(r["gain_first"], 1.0)
+        self.assertAlmostEqual(r["gain_second"], 3.125)
+        self.assertAlmostEqual(r["p"], 2 / 2 ** 8)  # eight positive differences: the exact two-sided p
+        ma, mc = sum(a.values()) / 8, sum(c[k] for k in a) / 8
+        self.assertAlmostEqual(r["ratio_first"], (ma + 1) / ma)
+        self.assertAlmostEqual(r["ratio_second"], (mc + 3.125) / mc)
+        self.assertAlmostEqual(r["ratio_of_ratios"], r["ratio_second"] / r["ratio_first"])
+        self.assertLess(r["low"], r["ratio_of_ratios"])
+        self.assertGreater(r["high"], r["ratio_of_ratios"])
+
+    def test_gain_contrast_of_equal_relative_gains_is_a_quotient_of_one(self):
+        a = {k: 5.0 + (k % 4) for k in range(1, 21)}
+        c = {k: 3.0 * v + (k % 3) for k, v in a.items()}
+        r = st.gain_contrast(a, {k: 1.5 * v for k, v in a.items()}, c, {k: 1.5 * v for k, v in c.items()})
+        self.assertAlmostEqual(r["ratio_of_ratios"], 1.0)
+        self.assertLess(r["low"], 1.0 + 1e-9)
+        self.assertGreater(r["high"], 1.0 - 1e-9)
+        self.assertEqual(r["higher"], 20)  # the larger base gains more in absolute terms, which the test sees
+        self.assertLess(r["p"], 1e-5)
+        same = st.gain_contrast(a, a, c, c)
+        self.assertIsNone(same["test"])
+        self.assertEqual(same["equal"], 20)
+
     def test_identical_arms_have_no_test(self):
         r = st.paired({1: 3, 2: 4}, {1: 3, 2: 4})
         self.assertIsNone(r["test"])

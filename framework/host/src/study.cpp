@@ -92,7 +92,7 @@ nlohmann::json read_analysis(const Reader& r, const YAML::Node& node) {
   if (!node.IsMap()) r.fail(node, "analysis", "expected a map");
   r.only(node, "analysis",
          {"measures", "lower_is_better", "success", "reference", "reference_label", "paper", "paired", "settings",
-          "settings_measure"});
+          "settings_measure", "gains"});
   for (const char* list : {"measures", "lower_is_better"}) {
     const std::string key = std::string("analysis.") + list;
     if (const auto m = node[list]) {
@@ -113,17 +113,31 @@ nlohmann::json read_analysis(const Reader& r, const YAML::Node& node) {
       }
     }
   }
+  const auto arm_pair = [&r](const YAML::Node& pair, const std::string& key) {
+    if (!pair.IsSequence() || pair.size() != 2) r.fail(pair, key, "expected two arm names, [A, B]");
+    const std::string first = r.text(pair[0], key), second = r.text(pair[1], key);
+    if (first == second) r.fail(pair, key, fmt::format("'{}' paired with itself", first));
+    return nlohmann::json::array({first, second});
+  };
   if (const auto pairs = node["paired"]) {
     if (!pairs.IsSequence() || pairs.size() == 0)
       r.fail(pairs, "analysis.paired", "expected a list of arm pairs, e.g. [[sbb0, sbb1]]");
     a["paired"] = nlohmann::json::array();
-    for (std::size_t i = 0; i < pairs.size(); ++i) {
-      const std::string key = fmt::format("analysis.paired[{}]", i);
-      const auto pair = pairs[i];
-      if (!pair.IsSequence() || pair.size() != 2) r.fail(pair, key, "expected two arm names, [A, B]");
-      const std::string first = r.text(pair[0], key), second = r.text(pair[1], key);
-      if (first == second) r.fail(pair, key, fmt::format("'{}' paired with itself", first));
-      a["paired"].push_back({first, second});
+    for (std::size_t i = 0; i < pairs.size(); ++i)
+      a["paired"].push_back(arm_pair(pairs[i], fmt::format("analysis.paired[{}]", i)));
+  }
+  if (const auto gains = node["gains"]) {
+    if (!gains.IsSequence() || gains.size() == 0)
+      r.fail(gains, "analysis.gains",
+             "expected a list of two arm pairs each, e.g. [[[sbb0, sbb1], [sbb0_fresh, sbb1_fresh]]]");
+    a["gains"] = nlohmann::json::array();
+    for (std::size_t i = 0; i < gains.size(); ++i) {
+      const std::string key = fmt::format("analysis.gains[{}]", i);
+      const auto contrast = gains[i];
+      if (!contrast.IsSequence() || contrast.size() != 2)
+        r.fail(contrast, key, "expected two arm pairs, [[A, B], [C, D]]: the gain of D over C against B over A");
+      a["gains"].push_back(
+          nlohmann::json::array({arm_pair(contrast[0], key + "[0]"), arm_pair(contrast[1], key + "[1]")}));
     }
   }
   if (const auto settings = node["settings"]) {
@@ -366,6 +380,14 @@ StudySpec load_study(const std::filesystem::path& file) {
         if (!names.contains(arm.get<std::string>()))
           throw ConfigError(where(file, root["analysis"]["paired"][i].Mark()), fmt::format("analysis.paired[{}]", i),
                             fmt::format("'{}' is not an arm of this study", arm.get<std::string>()));
+  if (spec.analysis.contains("gains"))
+    for (std::size_t i = 0; i < spec.analysis["gains"].size(); ++i)
+      for (std::size_t j = 0; j < 2; ++j)
+        for (const auto& arm : spec.analysis["gains"][i][j])
+          if (!names.contains(arm.get<std::string>()))
+            throw ConfigError(where(file, root["analysis"]["gains"][i][j].Mark()),
+                              fmt::format("analysis.gains[{}][{}]", i, j),
+                              fmt::format("'{}' is not an arm of this study", arm.get<std::string>()));
   return spec;
 }
 

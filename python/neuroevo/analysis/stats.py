@@ -171,6 +171,46 @@ def paired(x: dict, y: dict) -> dict:
                   "significant": bool(r.pvalue < ALPHA)}
 
 
+def gain_contrast(a: dict, b: dict, c: dict, d: dict) -> dict:
+    """Whether one arm's gain over its base differs from another's, seed by seed (a, b, c, d map seed to value; the
+    gains are b - a and d - c on the seeds all four ran, as a second level over its first under two settings): the
+    Wilcoxon signed-rank test on the per-seed differences (d - c) - (b - a), the counts of seeds where d - c is
+    higher, lower and equal, both mean gains, both ratios of means and their quotient (d/c) / (b/a) with a 95 %
+    bootstrap interval over the seeds (paired, BCa, else percentile; a fixed generator)."""
+    seeds = sorted(k for k in a if all(k in m and m[k] is not None for m in (a, b, c, d)) and a[k] is not None)
+    v = [np.asarray([float(m[k]) for k in seeds], dtype=float) for m in (a, b, c, d)]
+    g1, g2 = v[1] - v[0], v[3] - v[2]
+    diff = g2 - g1
+    n = len(seeds)
+    out = {"n": n, "higher": int((diff > 0).sum()), "lower": int((diff < 0).sum()), "equal": int((diff == 0).sum()),
+           "gain_first": float(g1.mean()) if n else None, "gain_second": float(g2.mean()) if n else None,
+           "ratio_first": None, "ratio_second": None, "ratio_of_ratios": None, "low": None, "high": None}
+    if n and v[0].mean() != 0 and v[2].mean() != 0 and v[1].mean() != 0:
+        out["ratio_first"] = float(v[1].mean() / v[0].mean())
+        out["ratio_second"] = float(v[3].mean() / v[2].mean())
+        out["ratio_of_ratios"] = out["ratio_second"] / out["ratio_first"]
+        if n >= 3:
+            def quotient(w, x, y, z, axis=-1):
+                mw, mx, my = (np.mean(t, axis=axis) for t in (w, x, y))
+                with np.errstate(all="ignore"):
+                    return (np.mean(z, axis=axis) / my) / (mx / mw)
+
+            for method in ("BCa", "percentile"):
+                with np.errstate(all="ignore"), warnings.catch_warnings():
+                    warnings.simplefilter("ignore")
+                    r = stats.bootstrap(tuple(v), quotient, paired=True, vectorized=True, n_resamples=9999,
+                                        confidence_level=0.95, method=method, random_state=np.random.default_rng(12345))
+                low, high = float(r.confidence_interval.low), float(r.confidence_interval.high)
+                if math.isfinite(low) and math.isfinite(high):
+                    out["low"], out["high"] = low, high
+                    break
+    if not np.any(diff != 0):
+        return out | {"test": None, "p": None, "significant": False, "reason": "no seed differs"}
+    r = stats.wilcoxon(diff[diff != 0])
+    return out | {"test": "Wilcoxon signed-rank", "statistic": float(r.statistic), "p": float(r.pvalue),
+                  "significant": bool(r.pvalue < ALPHA)}
+
+
 def sentence(measure: str, c: dict, labels: dict, lower_is_better: bool) -> str:
     """What one comparison says, in words."""
     a, b = labels.get(c["a"], c["a"]), labels.get(c["b"], c["b"])

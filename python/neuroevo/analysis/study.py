@@ -175,6 +175,12 @@ def compute(study_dir: Path) -> tuple[dict, list, dict, dict, dict, list]:
         for m in measures:
             result["paired"].append({"a": a, "b": b, "measure": m} | st.paired(by_seed(rows, a, m),
                                                                               by_seed(rows, b, m)))
+    # Does one arm's gain over its base differ from another's (the second level's gain under two settings)?
+    result["gains"] = []
+    for (a, b), (c, d) in analysis.get("gains", []):
+        for m in measures:
+            result["gains"].append({"first": [a, b], "second": [c, d], "measure": m} | st.gain_contrast(
+                *(by_seed(rows, arm, m) for arm in (a, b, c, d))))
     result["paper"] = paper_comparisons(paper, result)
     result["settings"] = setting_comparisons(analysis, result)
     tables = per_start_tables(study_dir, rows, arms)
@@ -281,6 +287,23 @@ def write_report(study_dir, spec, result, labels, measures):
             L.append(f"| {labels[c['a']]} | {labels[c['b']]} | {c['measure']} | {c['n']} | {c['higher']} / "
                      f"{c['lower']} / {c['equal']} | {fmt(c['mean_difference'])} | {fmt(c['p'])}{verdict} | "
                      f"{ratio} |")
+    if result.get("gains"):
+        L += ["", "## Gains compared", "",
+              "Does the gain of one arm over its base (B over A) change under another setting (D over C)? Seed by seed "
+              "on the seeds all four arms ran: the Wilcoxon signed-rank test on (D − C) − (B − A), in runs.csv's unit; "
+              "and the quotient of the ratios of means, (D / C) / (B / A), with a 95 % bootstrap interval over the "
+              "seeds (BCa, 9 999 resamples): above 1 where the relative gain grows.", "",
+              "| B over A | D over C | measure | seeds | D − C larger / smaller / equal | mean gains | Wilcoxon p | "
+              "B / A, D / C | quotient (95 % CI) |", "|---|---|---|---:|---|---|---:|---|---|"]
+        for c in (c for c in result["gains"] if c["n"]):
+            (a, b), (cc, d) = c["first"], c["second"]
+            p = "–" if c["p"] is None else fmt(c["p"]) + (" (significant at 0.05)" if c["significant"] else "")
+            ratios = "–" if c["ratio_first"] is None else f"×{fmt(c['ratio_first'])}, ×{fmt(c['ratio_second'])}"
+            q = "–" if c["ratio_of_ratios"] is None else f"×{fmt(c['ratio_of_ratios'])}" + (
+                f" ({fmt(c['low'])} – {fmt(c['high'])})" if c["low"] is not None else "")
+            L.append(f"| {labels[b]} over {labels[a]} | {labels[d]} over {labels[cc]} | {c['measure']} | {c['n']} | "
+                     f"{c['higher']} / {c['lower']} / {c['equal']} | {fmt(c['gain_first'])}, {fmt(c['gain_second'])} | "
+                     f"{p} | {ratios} | {q} |")
     if result["paper"]:
         L += ["", "## Against the paper", "",
               "| arm | measure | paper | ours: mean (95 % CI) | paper's value inside? |", "|---|---|---:|---|---|"]

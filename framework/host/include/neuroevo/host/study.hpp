@@ -26,6 +26,7 @@
 //     paired: [[sbb0, sbb1]]       # arms also compared seed by seed (Wilcoxon signed-rank on the differences)
 //     settings: {literal: [sbb0, sbb1, neat], fresh: [sbb0_fresh, sbb1_fresh, neat_fresh]}   # readings of the paper,
 //     settings_measure: test_population_mean_solved   # each a set of arms, ranked by how near they land to its figures
+//     gains: [[[sbb0, sbb1], [sbb0_fresh, sbb1_fresh]]]   # does the gain of D over C differ from B over A, by seed
 //
 // Output folder: study.yaml (the file as given), study.json (as resolved), <arm>/run-NNN/ (the runs), logs/,
 // runs.csv (one row per finished run: arm, run, seed, every summary field and the run's identity), then the analysis
