@@ -31,6 +31,10 @@ def distribution_figure(ax, data: dict, labels: dict, ylabel: str, reference=Non
         ax.set_ylabel(ylabel)
         return
     ax.boxplot([data[n] for n in present], labels=[labels[n] for n in present], showfliers=False)
+    if len(present) > 4 or sum(len(labels[n]) for n in present) > 40:  # long or many labels: slanted, not overlapping
+        ax.tick_params(axis="x", labelrotation=40)
+        for t in ax.get_xticklabels():
+            t.set_horizontalalignment("right")
     rng = np.random.default_rng(0)  # jitter only
     for i, n in enumerate(present, start=1):
         ax.scatter(i + rng.uniform(-0.12, 0.12, len(data[n])), data[n], s=10, alpha=0.6, color="tab:blue")
