@@ -177,7 +177,7 @@ def gain_contrast(a: dict, b: dict, c: dict, d: dict) -> dict:
     Wilcoxon signed-rank test on the per-seed differences (d - c) - (b - a), the counts of seeds where d - c is
     higher, lower and equal, both mean gains, both ratios of means and their quotient (d/c) / (b/a) with a 95 %
     bootstrap interval over the seeds (paired, BCa, else percentile; a fixed generator)."""
-    seeds = sorted(k for k in a if all(k in m and m[k] is not None for m in (a, b, c, d)) and a[k] is not None)
+    seeds = sorted(k for k in set(a) & set(b) & set(c) & set(d) if None not in (a[k], b[k], c[k], d[k]))
     v = [np.asarray([float(m[k]) for k in seeds], dtype=float) for m in (a, b, c, d)]
     g1, g2 = v[1] - v[0], v[3] - v[2]
     diff = g2 - g1
