@@ -140,18 +140,23 @@ def ratio_of_means(x: list, y: list) -> dict:
         ma = np.mean(a, axis=axis)
         return np.mean(b, axis=axis) / np.where(ma == 0, np.nan, ma)
 
-    interval = None
+    low, high = paired_interval((x, y), of_means)
+    return {"ratio": ratio, "ratio_low": low, "ratio_high": high}
+
+
+def paired_interval(samples: tuple, statistic) -> tuple:
+    """A 95 % bootstrap interval of a vectorized statistic of paired samples (scipy.stats.bootstrap, BCa; percentile
+    where BCa gives no finite interval; a fixed generator, so a report is the same each time). (None, None) if
+    neither gives one."""
     for method in ("BCa", "percentile"):
         with np.errstate(all="ignore"), warnings.catch_warnings():
             warnings.simplefilter("ignore")
-            r = stats.bootstrap((x, y), of_means, paired=True, vectorized=True, n_resamples=9999,
+            r = stats.bootstrap(samples, statistic, paired=True, vectorized=True, n_resamples=9999,
                                 confidence_level=0.95, method=method, random_state=np.random.default_rng(12345))
         low, high = float(r.confidence_interval.low), float(r.confidence_interval.high)
         if math.isfinite(low) and math.isfinite(high):
-            interval = (low, high)
-            break
-    return {"ratio": ratio, "ratio_low": interval[0] if interval else None,
-            "ratio_high": interval[1] if interval else None}
+            return low, high
+    return None, None
 
 
 def paired(x: dict, y: dict) -> dict:
@@ -192,18 +197,9 @@ def gain_contrast(a: dict, b: dict, c: dict, d: dict) -> dict:
         if n >= 3:
             def quotient(w, x, y, z, axis=-1):
                 mw, mx, my = (np.mean(t, axis=axis) for t in (w, x, y))
-                with np.errstate(all="ignore"):
-                    return (np.mean(z, axis=axis) / my) / (mx / mw)
+                return (np.mean(z, axis=axis) / my) / (mx / mw)
 
-            for method in ("BCa", "percentile"):
-                with np.errstate(all="ignore"), warnings.catch_warnings():
-                    warnings.simplefilter("ignore")
-                    r = stats.bootstrap(tuple(v), quotient, paired=True, vectorized=True, n_resamples=9999,
-                                        confidence_level=0.95, method=method, random_state=np.random.default_rng(12345))
-                low, high = float(r.confidence_interval.low), float(r.confidence_interval.high)
-                if math.isfinite(low) and math.isfinite(high):
-                    out["low"], out["high"] = low, high
-                    break
+            out["low"], out["high"] = paired_interval(tuple(v), quotient)
     if not np.any(diff != 0):
         return out | {"test": None, "p": None, "significant": False, "reason": "no seed differs"}
     r = stats.wilcoxon(diff[diff != 0])
