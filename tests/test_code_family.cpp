@@ -395,10 +395,13 @@ TEST(CodeFamily, TheShippedEnergyConfigsAreTheEnergyStudysArms) {
         "paper/acrobot_generalization_hsbb_code_family.yaml"}});
 }
 
-TEST(CodeFamily, TheShippedTruckBearingConfigIsTheBearingStudysArm) {
-  // configs/beyond/truck_hsbb_bearing.yaml runs the truck bearing study's arm hsbb_b (a plug-in task).
-  expect_configs_run_the_arms("beyond/study_truck_bearing.yaml",
-                              {{"hsbb_b", "beyond/truck_hsbb_bearing.yaml", "truck/hsbb_uniform.yaml"}});
+TEST(CodeFamily, TheShippedTruckBearingConfigsAreTheBearingStudysArms) {
+  // configs/beyond/truck_hsbb_bearing.yaml and truck_hsbb_code_family_bearing.yaml run the truck bearing study's
+  // arms hsbb_b and hsbb_cf_b (a plug-in task).
+  expect_configs_run_the_arms(
+      "beyond/study_truck_bearing.yaml",
+      {{"hsbb_b", "beyond/truck_hsbb_bearing.yaml", "truck/hsbb_uniform.yaml"},
+       {"hsbb_cf_b", "beyond/truck_hsbb_code_family_bearing.yaml", "truck/hsbb_uniform.yaml"}});
 }
 
 TEST(SpreadColumns, GenerationsCsvAndTrainingPointsSurviveAResume) {
