@@ -3,7 +3,7 @@
 # per run, the test set never used for training or selection. The arms sbb0, sbb1, sbb0_all, sbb1_all and neat are
 # configs/paper/study_generalization_code_family.yaml's very runs: copy its runs.csv (or run folders) into this
 # study's --out folder and they are not run again (docs/data/beyond_generalization_energy/ holds this study's
-# record so far; copy it in the same way).
+# finished record, 30 runs per arm; copy it in the same way).
 #   neuroevo study configs/beyond/study_generalization_energy.yaml [--runs N] [--jobs N]
 name: study_generalization_energy
 runs: 30

@@ -5,7 +5,8 @@
 # study's very runs: copy its runs.csv (or run folders) into this study's --out folder and they are not run again.
 # docs/data/beyond_generalization_levels/runs.csv is this study's record so far (copy it in the same way).
 #   neuroevo study configs/beyond/study_generalization_levels.yaml [--runs N] [--jobs N]
-name: study_generalization_levels
+# docs/data/beyond_generalization_levels/runs.csv is this study's record of 5 seeds (`--runs 5`; copy it
+# in the same way).
 runs: 30
 set:
   experiment.test_every: 50
