@@ -3,10 +3,9 @@
 # mechanism of configs/paper/study_generalization_code_family.yaml on. Each arm of the chain continues the one before
 # it (`from`), so the chain's arms read the same trees level by level. The arms sbb0_all and sbb1_all are that
 # study's very runs: copy its runs.csv (or run folders) into this study's --out folder and they are not run again.
-# docs/data/beyond_generalization_levels/runs.csv is this study's record so far (copy it in the same way).
-#   neuroevo study configs/beyond/study_generalization_levels.yaml [--runs N] [--jobs N]
 # docs/data/beyond_generalization_levels/runs.csv is this study's record of 5 seeds (`--runs 5`; copy it
 # in the same way).
+#   neuroevo study configs/beyond/study_generalization_levels.yaml [--runs N] [--jobs N]
 runs: 30
 set:
   experiment.test_every: 50
