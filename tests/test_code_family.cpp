@@ -398,10 +398,9 @@ TEST(CodeFamily, TheShippedEnergyConfigsAreTheEnergyStudysArms) {
 TEST(CodeFamily, TheShippedTruckBearingConfigsAreTheBearingStudysArms) {
   // configs/beyond/truck_hsbb_bearing.yaml and truck_hsbb_code_family_bearing.yaml run the truck bearing study's
   // arms hsbb_b and hsbb_cf_b (a plug-in task).
-  expect_configs_run_the_arms(
-      "beyond/study_truck_bearing.yaml",
-      {{"hsbb_b", "beyond/truck_hsbb_bearing.yaml", "truck/hsbb_uniform.yaml"},
-       {"hsbb_cf_b", "beyond/truck_hsbb_code_family_bearing.yaml", "truck/hsbb_uniform.yaml"}});
+  expect_configs_run_the_arms("beyond/study_truck_bearing.yaml",
+                              {{"hsbb_b", "beyond/truck_hsbb_bearing.yaml", "truck/hsbb_uniform.yaml"},
+                               {"hsbb_cf_b", "beyond/truck_hsbb_code_family_bearing.yaml", "truck/hsbb_uniform.yaml"}});
 }
 
 TEST(SpreadColumns, GenerationsCsvAndTrainingPointsSurviveAResume) {
